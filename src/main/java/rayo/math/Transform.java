@@ -1,0 +1,219 @@
+package rayo.math;
+
+/**
+ * An affine transform kept together with its inverse and its inverse transpose, as the
+ * lecture recommends for intersecting in local space: a world ray is moved into an
+ * object's space with {@link #inverse()}, and a local normal is brought back with
+ * {@link #inverseTranspose()}.
+ *
+ * <p>Every object carries a TRS transform, {@code M = T·R·S} (scale first, then rotate,
+ * then translate). Its inverse is computed analytically, never by a general inverse:
+ * <pre>
+ * M⁻¹ = S⁻¹ · Rᵀ · T⁻¹       (the inverse of a rotation is its transpose)
+ * </pre>
+ * In a hierarchy, transforms compose: a child's world transform is
+ * {@code parentWorld.compose(childLocal)}, the matrix {@code P·C}, whose inverse is
+ * {@code C⁻¹·P⁻¹}, again with no general inverse. A composition of non-uniform scales and
+ * rotations can shear, so a composed transform is a general affine matrix, no longer TRS.
+ * Immutable.
+ */
+public final class Transform {
+
+    private static final Transform IDENTITY =
+            new Transform(Matrix4.identity(), Matrix4.identity(), Matrix4.identity());
+
+    private final Matrix4 matrix;
+    private final Matrix4 inverse;
+    private final Matrix4 inverseTranspose;
+
+    private Transform(Matrix4 matrix, Matrix4 inverse, Matrix4 inverseTranspose) {
+        this.matrix = matrix;
+        this.inverse = inverse;
+        this.inverseTranspose = inverseTranspose;
+    }
+
+    /** The identity transform. */
+    public static Transform identity() {
+        return IDENTITY;
+    }
+
+    /**
+     * The transform {@code T·R·S}: scale by {@code scale}, rotate by {@code rotation}
+     * (normalised first, so any non-zero quaternion is accepted), translate by
+     * {@code translation}. Entry by entry, with {@code r} the rotation matrix and {@code s}
+     * the scale:
+     * <pre>
+     * M   = [r_ij·s_j        | t        ]      M⁻¹ = [r_ji / s_i | −(S⁻¹Rᵀ)·t]
+     * </pre>
+     *
+     * @throws IllegalArgumentException if a scale component is zero (the transform would
+     *     flatten space and have no inverse)
+     * @throws ArithmeticException if the rotation is the zero quaternion
+     */
+    public static Transform trs(Vector3 translation, Quaternion rotation, Vector3 scale) {
+        double sx = scale.x();
+        double sy = scale.y();
+        double sz = scale.z();
+        if (sx == 0 || sy == 0 || sz == 0) {
+            throw new IllegalArgumentException("Transform.trs: scale " + scale
+                    + " has a zero component, which flattens space and has no inverse");
+        }
+        double[] r = new double[16];
+        rotation.writeRotation(r);
+        double tx = translation.x();
+        double ty = translation.y();
+        double tz = translation.z();
+        double[] m = {
+            r[0] * sx, r[1] * sy, r[2] * sz, tx,
+            r[4] * sx, r[5] * sy, r[6] * sz, ty,
+            r[8] * sx, r[9] * sy, r[10] * sz, tz,
+            0, 0, 0, 1};
+        // S⁻¹·Rᵀ: row i of Rᵀ (column i of R) divided by s_i.
+        double ix = 1 / sx;
+        double iy = 1 / sy;
+        double iz = 1 / sz;
+        double i00 = r[0] * ix, i01 = r[4] * ix, i02 = r[8] * ix;
+        double i10 = r[1] * iy, i11 = r[5] * iy, i12 = r[9] * iy;
+        double i20 = r[2] * iz, i21 = r[6] * iz, i22 = r[10] * iz;
+        double[] inv = {
+            i00, i01, i02, -(i00 * tx + i01 * ty + i02 * tz),
+            i10, i11, i12, -(i10 * tx + i11 * ty + i12 * tz),
+            i20, i21, i22, -(i20 * tx + i21 * ty + i22 * tz),
+            0, 0, 0, 1};
+        return fromTrusted(m, inv, "Transform.trs");
+    }
+
+    /**
+     * The transform {@code T·R·S} with the rotation given as Euler angles; see
+     * {@link #trs(Vector3, Quaternion, Vector3)}.
+     */
+    public static Transform trs(Vector3 translation, EulerAngles rotation, Vector3 scale) {
+        return trs(translation, rotation.toQuaternion(), scale);
+    }
+
+    /** The translation by {@code t}. */
+    public static Transform translation(Vector3 t) {
+        return trs(t, Quaternion.identity(), new Vector3(1, 1, 1));
+    }
+
+    /** The rotation by {@code q}. */
+    public static Transform rotation(Quaternion q) {
+        return trs(Vector3.ZERO, q, new Vector3(1, 1, 1));
+    }
+
+    /**
+     * The scale by {@code s}.
+     *
+     * @throws IllegalArgumentException if a component of {@code s} is zero
+     */
+    public static Transform scale(Vector3 s) {
+        return trs(Vector3.ZERO, Quaternion.identity(), s);
+    }
+
+    /**
+     * A transform from any invertible affine matrix; the inverse is computed once, by
+     * {@link FlatMatrix4#invertAffine}.
+     *
+     * @throws IllegalArgumentException if the matrix is not affine (its bottom row is not
+     *     0 0 0 1)
+     * @throws SingularMatrixException if it has no inverse
+     */
+    public static Transform of(Matrix4 matrix) {
+        if (!matrix.isAffine()) {
+            throw new IllegalArgumentException("Transform.of: the matrix must be affine (bottom row 0 0 0 1), but is "
+                    + matrix);
+        }
+        return new Transform(matrix, matrix.inverse(), matrix.inverse().transpose());
+    }
+
+    /**
+     * The composition {@code this · child}: {@code child} acts first, then this. For a
+     * hierarchy, {@code world = parentWorld.compose(childLocal)}. Matrix {@code P·C},
+     * inverse {@code C⁻¹·P⁻¹}, inverse transpose {@code (C⁻¹·P⁻¹)ᵀ}.
+     *
+     * @throws ArithmeticException if an entry of the product overflows
+     */
+    public Transform compose(Transform child) {
+        Matrix4 inv = child.inverse.multiply(inverse);
+        return new Transform(matrix.multiply(child.matrix), inv, inv.transpose());
+    }
+
+    /** The inverse transform, which undoes this one; no computation, the parts swap. */
+    public Transform invert() {
+        return new Transform(inverse, matrix, matrix.transpose());
+    }
+
+    /** The matrix {@code M}, local to world. */
+    public Matrix4 matrix() {
+        return matrix;
+    }
+
+    /** The precomputed inverse {@code M⁻¹}, world to local. */
+    public Matrix4 inverse() {
+        return inverse;
+    }
+
+    /** The precomputed inverse transpose {@code (M⁻¹)ᵀ}, which carries normals. */
+    public Matrix4 inverseTranspose() {
+        return inverseTranspose;
+    }
+
+    /** Local to world for a point: {@code M·(p, 1)}. */
+    public Vector3 transformPoint(Vector3 p) {
+        return matrix.transformPoint(p);
+    }
+
+    /** Local to world for a direction (no translation): {@code M·(d, 0)}. */
+    public Vector3 transformDirection(Vector3 d) {
+        return matrix.transformDirection(d);
+    }
+
+    /**
+     * Local to world for a normal: {@code (M⁻¹)ᵀ·(n, 0)}, perpendicular to the transformed
+     * surface under any scale. Not normalised: a non-uniform or non-unit scale changes its
+     * length.
+     */
+    public Vector3 transformNormal(Vector3 n) {
+        return inverseTranspose.transformDirection(n);
+    }
+
+    /** World to local for a point: {@code M⁻¹·(p, 1)}. */
+    public Vector3 inverseTransformPoint(Vector3 p) {
+        return inverse.transformPoint(p);
+    }
+
+    /**
+     * World to local for a direction: {@code M⁻¹·(d, 0)}. Not renormalised, so a distance
+     * {@code t} along a ray means the same point in both spaces.
+     */
+    public Vector3 inverseTransformDirection(Vector3 d) {
+        return inverse.transformDirection(d);
+    }
+
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof Transform && matrix.equals(((Transform) o).matrix)
+                && inverse.equals(((Transform) o).inverse);
+    }
+
+    @Override
+    public int hashCode() {
+        return matrix.hashCode() * 31 + inverse.hashCode();
+    }
+
+    @Override
+    public String toString() {
+        return "Transform" + matrix;
+    }
+
+    /** Builds a transform from arrays computed here, refusing overflowed entries. */
+    private static Transform fromTrusted(double[] m, double[] inv, String operation) {
+        for (int i = 0; i < 16; i++) {
+            if (!Checks.finite(m[i]) || !Checks.finite(inv[i])) {
+                throw new ArithmeticException(operation + " overflowed: the scale is too large or too small to invert");
+            }
+        }
+        Matrix4 inverse = Matrix4.trusted(inv);
+        return new Transform(Matrix4.trusted(m), inverse, inverse.transpose());
+    }
+}
