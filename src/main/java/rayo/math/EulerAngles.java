@@ -112,6 +112,18 @@ public record EulerAngles(double yaw, double pitch, double roll) {
         return new EulerAngles(yaw, pitch, roll);
     }
 
+    /** Equal when the three angles are numerically equal ({@code 0.0 == -0.0}). */
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof EulerAngles e && yaw == e.yaw && pitch == e.pitch && roll == e.roll;
+    }
+
+    /** Consistent with {@link #equals}. */
+    @Override
+    public int hashCode() {
+        return (Double.hashCode(yaw + 0.0) * 31 + Double.hashCode(pitch + 0.0)) * 31 + Double.hashCode(roll + 0.0);
+    }
+
     /**
      * Whether these angles sit at gimbal lock: {@code |cos θ| < GIMBAL_LOCK_TOLERANCE}, so
      * that yaw and roll turn about the same axis.

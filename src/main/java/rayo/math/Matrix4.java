@@ -1,7 +1,5 @@
 package rayo.math;
 
-import java.util.Arrays;
-
 /**
  * An immutable 4×4 matrix of doubles, stored row-major in one flat {@code double[16]}:
  * entry (row r, column c) at index {@code 4·r + c}. Not a jagged {@code double[4][4]}:
@@ -346,15 +344,29 @@ public final class Matrix4 {
         return true;
     }
 
-    /** Equal when all sixteen entries are equal, compared as {@link Double#compare} does. */
+    /** Equal when all sixteen entries are numerically equal ({@code ==}, so {@code 0.0 == -0.0}). */
     @Override
     public boolean equals(Object o) {
-        return o instanceof Matrix4 && Arrays.equals(m, ((Matrix4) o).m);
+        if (!(o instanceof Matrix4)) {
+            return false;
+        }
+        double[] other = ((Matrix4) o).m;
+        for (int i = 0; i < 16; i++) {
+            if (m[i] != other[i]) {
+                return false;
+            }
+        }
+        return true;
     }
 
+    /** Consistent with {@link #equals}: {@code -0.0} hashes as {@code 0.0}. */
     @Override
     public int hashCode() {
-        return Arrays.hashCode(m);
+        int h = 0;
+        for (double v : m) {
+            h = 31 * h + Double.hashCode(v + 0.0);
+        }
+        return h;
     }
 
     /** The four rows, e.g. {@code [[1.0, 0.0, 0.0, 2.0], [0.0, 1.0, ...], ...]}. */

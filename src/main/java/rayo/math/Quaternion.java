@@ -279,7 +279,8 @@ public record Quaternion(double w, double x, double y, double z) {
      * {@code 2·atan2(|a − b|, |a + b|)}, accurate even when the two are nearly equal, and the
      * weights are written with {@code sinc(x) = sin(x)/x} (its Taylor series near 0), so that
      * when {@code Ω → 0} they tend smoothly to the lerp weights {@code 1 − t} and {@code t}
-     * instead of dividing zero by zero. At {@code t = 0} the result is exactly {@code a}.
+     * instead of dividing zero by zero. At {@code t = 0} the result is exactly {@code a}
+     * (this quaternion normalised) and at {@code t = 1} exactly {@code b}.
      * {@code t} outside [0, 1] extrapolates along the same great circle.
      *
      * @throws IllegalArgumentException if {@code t} is not finite
@@ -323,6 +324,26 @@ public record Quaternion(double w, double x, double y, double z) {
     public boolean approximatelyEquals(Quaternion q, double tolerance) {
         return Math.abs(w - q.w) <= tolerance && Math.abs(x - q.x) <= tolerance
                 && Math.abs(y - q.y) <= tolerance && Math.abs(z - q.z) <= tolerance;
+    }
+
+    /**
+     * Equal when every component is numerically equal ({@code ==}), so {@code 0.0} and
+     * {@code -0.0} count as equal, as they do in arithmetic.
+     */
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof Quaternion v && w == v.w && x == v.x && y == v.y && z == v.z;
+    }
+
+    /** Consistent with {@link #equals}: {@code -0.0} hashes as {@code 0.0} (adding {@code 0.0} turns one into the other). */
+    @Override
+    public int hashCode() {
+        int h = 0;
+        h = 31 * h + Double.hashCode(w + 0.0);
+        h = 31 * h + Double.hashCode(x + 0.0);
+        h = 31 * h + Double.hashCode(y + 0.0);
+        h = 31 * h + Double.hashCode(z + 0.0);
+        return h;
     }
 
     @Override

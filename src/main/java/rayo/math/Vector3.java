@@ -192,6 +192,25 @@ public record Vector3(double x, double y, double z) {
                 && Math.abs(z - v.z) <= tolerance;
     }
 
+    /**
+     * Equal when every component is numerically equal ({@code ==}), so {@code 0.0} and
+     * {@code -0.0} count as equal, as they do in arithmetic.
+     */
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof Vector3 v && x == v.x && y == v.y && z == v.z;
+    }
+
+    /** Consistent with {@link #equals}: {@code -0.0} hashes as {@code 0.0} (adding {@code 0.0} turns one into the other). */
+    @Override
+    public int hashCode() {
+        int h = 0;
+        h = 31 * h + Double.hashCode(x + 0.0);
+        h = 31 * h + Double.hashCode(y + 0.0);
+        h = 31 * h + Double.hashCode(z + 0.0);
+        return h;
+    }
+
     @Override
     public String toString() {
         return "(" + x + ", " + y + ", " + z + ")";

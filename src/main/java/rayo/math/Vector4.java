@@ -177,6 +177,26 @@ public record Vector4(double x, double y, double z, double w) {
                 && Math.abs(z - v.z) <= tolerance && Math.abs(w - v.w) <= tolerance;
     }
 
+    /**
+     * Equal when every component is numerically equal ({@code ==}), so {@code 0.0} and
+     * {@code -0.0} count as equal, as they do in arithmetic.
+     */
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof Vector4 v && x == v.x && y == v.y && z == v.z && w == v.w;
+    }
+
+    /** Consistent with {@link #equals}: {@code -0.0} hashes as {@code 0.0} (adding {@code 0.0} turns one into the other). */
+    @Override
+    public int hashCode() {
+        int h = 0;
+        h = 31 * h + Double.hashCode(x + 0.0);
+        h = 31 * h + Double.hashCode(y + 0.0);
+        h = 31 * h + Double.hashCode(z + 0.0);
+        h = 31 * h + Double.hashCode(w + 0.0);
+        return h;
+    }
+
     @Override
     public String toString() {
         return "(" + x + ", " + y + ", " + z + ", " + w + ")";
