@@ -123,7 +123,8 @@ public final class Transform {
             throw new IllegalArgumentException("Transform.of: the matrix must be affine (bottom row 0 0 0 1), but is "
                     + matrix);
         }
-        return new Transform(matrix, matrix.inverse(), matrix.inverse().transpose());
+        Matrix4 inverse = matrix.inverse();
+        return new Transform(matrix, inverse, inverse.transpose());
     }
 
     /**
