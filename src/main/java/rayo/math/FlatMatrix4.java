@@ -9,15 +9,38 @@ package rayo.math;
  * arrays: the lecture's advice for fixed-size operations). Each method reads all of its
  * inputs before it writes {@code dest}, so {@code dest} may be one of the inputs; nothing
  * but {@code dest} is changed, and {@code dest} is left untouched when a method throws.
+ *
+ * <h2>Accuracy of the inverse</h2>
+ * The inverse is {@code adj(A)/det(A)}, every cofactor expanded over twelve 2×2
+ * sub-determinants. Those are computed with Kahan's difference of products
+ * ({@code a·d − b·c} with the rounding error of {@code b·c} recovered by a fused
+ * multiply-add), as pbrt-v4 does, so each is exact to about one ulp. Without that, a matrix
+ * with several small singular values loses accuracy like {@code ε·κ²} instead of
+ * {@code ε·κ} (κ the condition number); with it the inverse is about as accurate as
+ * vecmath's LU decomposition. {@link Math#fma} is a single instruction on every x86-64
+ * processor since 2013 and on every 64-bit ARM.
  */
 public final class FlatMatrix4 {
 
     /**
-     * The relative singularity tolerance of {@link #invert} and {@link #invertAffine}: a
-     * matrix is refused as singular to working precision when
-     * {@code |det A| ≤ 1e-12 · perm|A|}. See {@link #invert} for why the permanent.
+     * The singularity tolerance of {@link #invert} and {@link #invertAffine}: a matrix is
+     * singular to working precision when the condition number of its equilibrated form
+     * exceeds {@code 1 / SINGULARITY_TOLERANCE = 1e12}, that is when it lies within a
+     * relative distance of 1e-12 of a singular matrix and its inverse could not be trusted
+     * to more than about four digits.
      */
     public static final double SINGULARITY_TOLERANCE = 1e-12;
+
+    /**
+     * The cheap sufficient test: {@code |det A| > 1e-6 · ∏‖row_i‖₁} proves the
+     * row-equilibrated condition number is below {@code 16 / 1e-6 = 1.6e7}, far inside the
+     * tolerance, so the inverse is accepted without computing the condition number.
+     */
+    private static final double WELL_CONDITIONED = 1e-6;
+
+    /** Row norms outside [2⁻³⁰⁰, 2³⁰⁰] take the equilibrated path, where nothing can overflow. */
+    private static final double LOW = 0x1p-300;
+    private static final double HIGH = 0x1p300;
 
     private FlatMatrix4() {
     }
@@ -35,6 +58,7 @@ public final class FlatMatrix4 {
     /**
      * The product {@code dest = a · b}: {@code c_ij = Σ_k a_ik b_kj}, each entry the dot
      * product of a row of {@code a} with a column of {@code b}. 64 multiplications, unrolled.
+     * Overflow is not checked here: {@link Matrix4#multiply} does.
      *
      * @return {@code dest}
      */
@@ -109,7 +133,8 @@ public final class FlatMatrix4 {
      * The determinant, by Laplace expansion along the first two rows: six 2×2
      * sub-determinants {@code s_i} of rows 0–1 times their complementary 2×2
      * sub-determinants {@code c_i} of rows 2–3,
-     * {@code det = s0·c5 − s1·c4 + s2·c3 + s3·c2 − s4·c1 + s5·c0}.
+     * {@code det = s0·c5 − s1·c4 + s2·c3 + s3·c2 − s4·c1 + s5·c0}, each sub-determinant
+     * exact to about one ulp (see the class comment).
      */
     public static double determinant(double[] m) {
         checkLength(m, "m");
@@ -117,41 +142,33 @@ public final class FlatMatrix4 {
         double a10 = m[4], a11 = m[5], a12 = m[6], a13 = m[7];
         double a20 = m[8], a21 = m[9], a22 = m[10], a23 = m[11];
         double a30 = m[12], a31 = m[13], a32 = m[14], a33 = m[15];
-        double s0 = a00 * a11 - a10 * a01;
-        double s1 = a00 * a12 - a10 * a02;
-        double s2 = a00 * a13 - a10 * a03;
-        double s3 = a01 * a12 - a11 * a02;
-        double s4 = a01 * a13 - a11 * a03;
-        double s5 = a02 * a13 - a12 * a03;
-        double c5 = a22 * a33 - a32 * a23;
-        double c4 = a21 * a33 - a31 * a23;
-        double c3 = a21 * a32 - a31 * a22;
-        double c2 = a20 * a33 - a30 * a23;
-        double c1 = a20 * a32 - a30 * a22;
-        double c0 = a20 * a31 - a30 * a21;
-        return s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
+        return differenceOfProducts(a00, a11, a10, a01) * differenceOfProducts(a22, a33, a32, a23)
+                - differenceOfProducts(a00, a12, a10, a02) * differenceOfProducts(a21, a33, a31, a23)
+                + differenceOfProducts(a00, a13, a10, a03) * differenceOfProducts(a21, a32, a31, a22)
+                + differenceOfProducts(a01, a12, a11, a02) * differenceOfProducts(a20, a33, a30, a23)
+                - differenceOfProducts(a01, a13, a11, a03) * differenceOfProducts(a20, a32, a30, a22)
+                + differenceOfProducts(a02, a13, a12, a03) * differenceOfProducts(a20, a31, a30, a21);
     }
 
     /**
-     * The general inverse {@code dest = m⁻¹}, written out by cofactors: {@code m⁻¹ = adj(m) /
-     * det(m)}, where every entry of the adjugate is a 3×3 minor expanded over the same twelve
-     * 2×2 sub-determinants that give the determinant (see {@link #determinant}). No loops and
-     * no branches but the singularity test.
+     * The general inverse {@code dest = m⁻¹ = adj(m) / det(m)}, written out by cofactors:
+     * every entry of the adjugate is a 3×3 minor expanded over the same twelve 2×2
+     * sub-determinants that give the determinant. No loops, and no branches but the
+     * singularity test.
      *
      * <h4>Singular up to rounding</h4>
      * A plain {@code det == 0} test lets through matrices that are singular but for
      * rounding, such as one whose last row is the sum of two others, and their "inverse"
-     * has entries near 1e16. The test here is relative: rounding errors in the expansion
-     * above are bounded by a small multiple of ε times {@code perm|A|}, the same expansion
-     * with every entry and every term taken positive (the permanent of {@code |A|}), so
-     * the matrix is refused when {@code |det A| ≤ SINGULARITY_TOLERANCE · perm|A|}, that is
-     * when the determinant is within four orders of magnitude of its own rounding error.
-     * Unlike the product of row norms (Hadamard's bound) the permanent ignores entries that
-     * multiply zeros, so a large translation does not make a well-conditioned affine matrix
-     * look singular. Most matrices are accepted on a cheap sufficient test first (the
-     * product of the rows' 1-norms, which bounds the permanent from above); the permanent
-     * is computed only when that test is inconclusive. A matrix whose determinant
-     * underflows to zero is reported singular.
+     * has entries near 1e16. The determinant alone is no good measure either: it scales
+     * with every singular value at once, so a matrix with three small but harmless singular
+     * values has a tiny determinant. The test here is the condition number, made
+     * independent of the units of each row and column: the matrix is first equilibrated,
+     * rows and then columns scaled by powers of two (exactly, with no rounding) so that
+     * each has largest entry or 1-norm between 1 and 2, giving {@code B = D_r·m·D_c}; the
+     * matrix is refused when {@code ‖B‖∞·‖B⁻¹‖∞ > 1/SINGULARITY_TOLERANCE}. Equilibrating
+     * the columns is what keeps a large translation from making a well-conditioned affine
+     * matrix look singular. Almost every matrix is accepted at once by a cheap sufficient
+     * test, {@code |det| > 1e-6·∏‖row_i‖₁}; only the rest pay for the equilibration.
      *
      * @return {@code dest}
      * @throws SingularMatrixException if {@code m} is singular to working precision, has a
@@ -160,30 +177,206 @@ public final class FlatMatrix4 {
     public static double[] invert(double[] m, double[] dest) {
         checkLength(m, "m");
         checkLength(dest, "dest");
+        if (!cofactorInverse(m, dest, WELL_CONDITIONED)) {
+            invertEquilibrated(m, dest, "invert");
+        }
+        return dest;
+    }
+
+    /**
+     * The inverse of an affine matrix (bottom row 0 0 0 1), {@code dest = m⁻¹}. Writing
+     * {@code m = [A t; 0 1]} with {@code A} its upper-left 3×3 block,
+     * {@code m⁻¹ = [A⁻¹  −A⁻¹·t; 0 1]}, and {@code A⁻¹ = adj(A) / det(A)} by nine 2×2
+     * cofactors: about a third of the work of {@link #invert}. It is accepted at once when
+     * {@code |det A| > 1e-6·∏‖row_i(A)‖₁}; otherwise it takes the equilibrated path and
+     * condition-number test of {@link #invert}.
+     *
+     * @return {@code dest}
+     * @throws IllegalArgumentException if the bottom row of {@code m} is not (0, 0, 0, 1)
+     * @throws SingularMatrixException if {@code m} is singular to working precision, has a
+     *     NaN or infinite entry, or the inverse overflows; {@code dest} is then unchanged
+     */
+    public static double[] invertAffine(double[] m, double[] dest) {
+        checkLength(m, "m");
+        checkLength(dest, "dest");
+        if (m[12] != 0 || m[13] != 0 || m[14] != 0 || m[15] != 1) {
+            throw new IllegalArgumentException("FlatMatrix4.invertAffine: the bottom row must be (0, 0, 0, 1), but is ("
+                    + m[12] + ", " + m[13] + ", " + m[14] + ", " + m[15] + ")");
+        }
+        double a00 = m[0], a01 = m[1], a02 = m[2], t0 = m[3];
+        double a10 = m[4], a11 = m[5], a12 = m[6], t1 = m[7];
+        double a20 = m[8], a21 = m[9], a22 = m[10], t2 = m[11];
+        double r0 = Math.abs(a00) + Math.abs(a01) + Math.abs(a02);
+        double r1 = Math.abs(a10) + Math.abs(a11) + Math.abs(a12);
+        double r2 = Math.abs(a20) + Math.abs(a21) + Math.abs(a22);
+        // The nine cofactors, each a 2×2 determinant exact to about one ulp.
+        double k00 = differenceOfProducts(a11, a22, a12, a21);
+        double k10 = differenceOfProducts(a12, a20, a10, a22);
+        double k20 = differenceOfProducts(a10, a21, a11, a20);
+        double det = a00 * k00 + a01 * k10 + a02 * k20;
+        boolean inRange = r0 >= LOW & r0 <= HIGH & r1 >= LOW & r1 <= HIGH & r2 >= LOW & r2 <= HIGH;
+        if (!(Math.abs(det) > WELL_CONDITIONED * (r0 * r1 * r2)) | !inRange) {
+            return invertAffineEquilibrated(m, dest);
+        }
+        double inv = 1.0 / det;
+        double b00 = k00 * inv;
+        double b01 = differenceOfProducts(a02, a21, a01, a22) * inv;
+        double b02 = differenceOfProducts(a01, a12, a02, a11) * inv;
+        double b10 = k10 * inv;
+        double b11 = differenceOfProducts(a00, a22, a02, a20) * inv;
+        double b12 = differenceOfProducts(a02, a10, a00, a12) * inv;
+        double b20 = k20 * inv;
+        double b21 = differenceOfProducts(a01, a20, a00, a21) * inv;
+        double b22 = differenceOfProducts(a00, a11, a01, a10) * inv;
+        double u0 = -(b00 * t0 + b01 * t1 + b02 * t2);
+        double u1 = -(b10 * t0 + b11 * t1 + b12 * t2);
+        double u2 = -(b20 * t0 + b21 * t1 + b22 * t2);
+        if (!Checks.finite(u0, u1, u2)) {
+            // A NaN or infinite translation, or −A⁻¹·t overflows: let the slow path say which.
+            return invertAffineEquilibrated(m, dest);
+        }
+        dest[0] = b00; dest[1] = b01; dest[2] = b02; dest[3] = u0;
+        dest[4] = b10; dest[5] = b11; dest[6] = b12; dest[7] = u1;
+        dest[8] = b20; dest[9] = b21; dest[10] = b22; dest[11] = u2;
+        dest[12] = 0; dest[13] = 0; dest[14] = 0; dest[15] = 1;
+        return dest;
+    }
+
+    /**
+     * The TRS matrix {@code dest = T·R·S}: scale by {@code (sx, sy, sz)}, rotate by the
+     * quaternion {@code (qw, qx, qy, qz)}, translate by {@code (tx, ty, tz)}. With
+     * {@code r} the rotation matrix, entry by entry {@code m_ij = r_ij·s_j} and the last
+     * column is {@code t}. Any non-zero quaternion is accepted; its direction is used.
+     *
+     * @return {@code dest}
+     * @throws IllegalArgumentException if the quaternion is zero or an input is not finite
+     */
+    public static double[] translationRotationScale(double tx, double ty, double tz,
+                                                    double qw, double qx, double qy, double qz,
+                                                    double sx, double sy, double sz, double[] dest) {
+        checkLength(dest, "dest");
+        double k = rotationFactor(qw, qx, qy, qz);
+        double xx = qx * qx * k, yy = qy * qy * k, zz = qz * qz * k;
+        double xy = qx * qy * k, xz = qx * qz * k, yz = qy * qz * k;
+        double wx = qw * qx * k, wy = qw * qy * k, wz = qw * qz * k;
+        double m00 = (1 - (yy + zz)) * sx, m01 = (xy - wz) * sy, m02 = (xz + wy) * sz;
+        double m10 = (xy + wz) * sx, m11 = (1 - (xx + zz)) * sy, m12 = (yz - wx) * sz;
+        double m20 = (xz - wy) * sx, m21 = (yz + wx) * sy, m22 = (1 - (xx + yy)) * sz;
+        if (!Checks.finite(tx, ty, tz) || !Checks.finite(m00 + m01 + m02, m10 + m11 + m12, m20 + m21 + m22)) {
+            throw new IllegalArgumentException("FlatMatrix4.translationRotationScale: every input must be finite");
+        }
+        dest[0] = m00; dest[1] = m01; dest[2] = m02; dest[3] = tx;
+        dest[4] = m10; dest[5] = m11; dest[6] = m12; dest[7] = ty;
+        dest[8] = m20; dest[9] = m21; dest[10] = m22; dest[11] = tz;
+        dest[12] = 0; dest[13] = 0; dest[14] = 0; dest[15] = 1;
+        return dest;
+    }
+
+    /**
+     * The analytic inverse of a TRS matrix, {@code dest = (T·R·S)⁻¹ = S⁻¹·Rᵀ·T⁻¹}, with no
+     * general inverse: the inverse of a rotation is its transpose, so entry by entry
+     * {@code inv_ij = r_ji / s_i}, and the last column is {@code −(S⁻¹·Rᵀ)·t}. The same
+     * arguments as {@link #translationRotationScale}.
+     *
+     * @return {@code dest}
+     * @throws IllegalArgumentException if a scale component is zero, the quaternion is zero
+     *     or an input is not finite
+     * @throws ArithmeticException if the inverse overflows (a scale too close to zero)
+     */
+    public static double[] translationRotationScaleInverse(double tx, double ty, double tz,
+                                                           double qw, double qx, double qy, double qz,
+                                                           double sx, double sy, double sz, double[] dest) {
+        checkLength(dest, "dest");
+        if (sx == 0 || sy == 0 || sz == 0) {
+            throw new IllegalArgumentException("FlatMatrix4.translationRotationScaleInverse: scale (" + sx + ", " + sy
+                    + ", " + sz + ") has a zero component, which flattens space and has no inverse");
+        }
+        double k = rotationFactor(qw, qx, qy, qz);
+        double xx = qx * qx * k, yy = qy * qy * k, zz = qz * qz * k;
+        double xy = qx * qy * k, xz = qx * qz * k, yz = qy * qz * k;
+        double wx = qw * qx * k, wy = qw * qy * k, wz = qw * qz * k;
+        double ix = 1 / sx, iy = 1 / sy, iz = 1 / sz;
+        // Row i of S⁻¹·Rᵀ is column i of R divided by s_i.
+        double i00 = (1 - (yy + zz)) * ix, i01 = (xy + wz) * ix, i02 = (xz - wy) * ix;
+        double i10 = (xy - wz) * iy, i11 = (1 - (xx + zz)) * iy, i12 = (yz + wx) * iy;
+        double i20 = (xz + wy) * iz, i21 = (yz - wx) * iz, i22 = (1 - (xx + yy)) * iz;
+        double u0 = -(i00 * tx + i01 * ty + i02 * tz);
+        double u1 = -(i10 * tx + i11 * ty + i12 * tz);
+        double u2 = -(i20 * tx + i21 * ty + i22 * tz);
+        if (!Checks.finite(u0, u1, u2) || !Checks.finite(ix, iy, iz)) {
+            if (!Checks.finite(tx, ty, tz) || !Checks.finite(sx, sy, sz)) {
+                throw new IllegalArgumentException("FlatMatrix4.translationRotationScaleInverse: every input must be finite");
+            }
+            throw new ArithmeticException("FlatMatrix4.translationRotationScaleInverse overflowed: scale (" + sx + ", "
+                    + sy + ", " + sz + ") is too close to zero to invert");
+        }
+        dest[0] = i00; dest[1] = i01; dest[2] = i02; dest[3] = u0;
+        dest[4] = i10; dest[5] = i11; dest[6] = i12; dest[7] = u1;
+        dest[8] = i20; dest[9] = i21; dest[10] = i22; dest[11] = u2;
+        dest[12] = 0; dest[13] = 0; dest[14] = 0; dest[15] = 1;
+        return dest;
+    }
+
+    /**
+     * {@code 2/|q|²}, the factor that makes the rotation-matrix formula exact for a
+     * quaternion of any length; a quaternion whose square norm would over- or underflow is
+     * handled by its caller's rescaling in {@link Quaternion}, so here it is refused.
+     */
+    private static double rotationFactor(double qw, double qx, double qy, double qz) {
+        double n2 = qw * qw + qx * qx + qy * qy + qz * qz;
+        if (!(n2 >= 0x1p-1000 && n2 <= 0x1p1000)) {
+            throw new IllegalArgumentException("FlatMatrix4: the rotation quaternion (" + qw + ", " + qx + ", " + qy
+                    + ", " + qz + ") must be non-zero and finite, with |q|² between 2^-1000 and 2^1000");
+        }
+        return 2.0 / n2;
+    }
+
+    /**
+     * {@code a·b − c·d} to within about 1.5 ulp (Kahan): the rounding error of {@code c·d}
+     * is recovered exactly with a fused multiply-add and added back, so the cancellation in
+     * a nearly singular 2×2 block costs no accuracy.
+     */
+    static double differenceOfProducts(double a, double b, double c, double d) {
+        double cd = c * d;
+        double error = Math.fma(-c, d, cd);
+        return Math.fma(a, b, -cd) + error;
+    }
+
+    /**
+     * The cofactor inverse of {@code m} into {@code dest}, if the cheap test
+     * {@code |det| > minRatio·∏‖row_i‖₁} passes and every row's 1-norm lies in
+     * [2⁻³⁰⁰, 2³⁰⁰] (which rules out overflow); otherwise {@code dest} is left alone.
+     *
+     * @return whether {@code dest} was written
+     */
+    private static boolean cofactorInverse(double[] m, double[] dest, double minRatio) {
         double a00 = m[0], a01 = m[1], a02 = m[2], a03 = m[3];
         double a10 = m[4], a11 = m[5], a12 = m[6], a13 = m[7];
         double a20 = m[8], a21 = m[9], a22 = m[10], a23 = m[11];
         double a30 = m[12], a31 = m[13], a32 = m[14], a33 = m[15];
-        double s0 = a00 * a11 - a10 * a01;
-        double s1 = a00 * a12 - a10 * a02;
-        double s2 = a00 * a13 - a10 * a03;
-        double s3 = a01 * a12 - a11 * a02;
-        double s4 = a01 * a13 - a11 * a03;
-        double s5 = a02 * a13 - a12 * a03;
-        double c5 = a22 * a33 - a32 * a23;
-        double c4 = a21 * a33 - a31 * a23;
-        double c3 = a21 * a32 - a31 * a22;
-        double c2 = a20 * a33 - a30 * a23;
-        double c1 = a20 * a32 - a30 * a22;
-        double c0 = a20 * a31 - a30 * a21;
+        double r0 = Math.abs(a00) + Math.abs(a01) + Math.abs(a02) + Math.abs(a03);
+        double r1 = Math.abs(a10) + Math.abs(a11) + Math.abs(a12) + Math.abs(a13);
+        double r2 = Math.abs(a20) + Math.abs(a21) + Math.abs(a22) + Math.abs(a23);
+        double r3 = Math.abs(a30) + Math.abs(a31) + Math.abs(a32) + Math.abs(a33);
+        // 2×2 sub-determinants of rows 0–1 (s) and of rows 2–3 (c).
+        double s0 = differenceOfProducts(a00, a11, a10, a01);
+        double s1 = differenceOfProducts(a00, a12, a10, a02);
+        double s2 = differenceOfProducts(a00, a13, a10, a03);
+        double s3 = differenceOfProducts(a01, a12, a11, a02);
+        double s4 = differenceOfProducts(a01, a13, a11, a03);
+        double s5 = differenceOfProducts(a02, a13, a12, a03);
+        double c5 = differenceOfProducts(a22, a33, a32, a23);
+        double c4 = differenceOfProducts(a21, a33, a31, a23);
+        double c3 = differenceOfProducts(a21, a32, a31, a22);
+        double c2 = differenceOfProducts(a20, a33, a30, a23);
+        double c1 = differenceOfProducts(a20, a32, a30, a22);
+        double c0 = differenceOfProducts(a20, a31, a30, a21);
         double det = s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
-        // Cheap sufficient test: perm|A| <= product of the rows' 1-norms. NaN fails it.
-        double bound = (Math.abs(a00) + Math.abs(a01) + Math.abs(a02) + Math.abs(a03))
-                * (Math.abs(a10) + Math.abs(a11) + Math.abs(a12) + Math.abs(a13))
-                * (Math.abs(a20) + Math.abs(a21) + Math.abs(a22) + Math.abs(a23))
-                * (Math.abs(a30) + Math.abs(a31) + Math.abs(a32) + Math.abs(a33));
-        if (!(Math.abs(det) > SINGULARITY_TOLERANCE * bound)) {
-            checkInvertible(m, det);
+        boolean inRange = r0 >= LOW & r0 <= HIGH & r1 >= LOW & r1 <= HIGH
+                & r2 >= LOW & r2 <= HIGH & r3 >= LOW & r3 <= HIGH;
+        // NaN anywhere fails the comparison and takes the slow path.
+        if (!(Math.abs(det) > minRatio * ((r0 * r1) * (r2 * r3))) | !inRange) {
+            return false;
         }
         double inv = 1.0 / det;
         double b00 = (a11 * c5 - a12 * c4 + a13 * c3) * inv;
@@ -202,140 +395,93 @@ public final class FlatMatrix4 {
         double b31 = (a00 * c3 - a01 * c1 + a02 * c0) * inv;
         double b32 = (-a30 * s3 + a31 * s1 - a32 * s0) * inv;
         double b33 = (a20 * s3 - a21 * s1 + a22 * s0) * inv;
-        // A product with zero is NaN only for an infinite entry: one test for overflow.
-        if (!(b00 * 0 + b01 * 0 + b02 * 0 + b03 * 0 + b10 * 0 + b11 * 0 + b12 * 0 + b13 * 0
-                + b20 * 0 + b21 * 0 + b22 * 0 + b23 * 0 + b30 * 0 + b31 * 0 + b32 * 0 + b33 * 0 == 0)) {
-            throw notFinite(m, 16, "invert", det);
-        }
         dest[0] = b00; dest[1] = b01; dest[2] = b02; dest[3] = b03;
         dest[4] = b10; dest[5] = b11; dest[6] = b12; dest[7] = b13;
         dest[8] = b20; dest[9] = b21; dest[10] = b22; dest[11] = b23;
         dest[12] = b30; dest[13] = b31; dest[14] = b32; dest[15] = b33;
-        return dest;
+        return true;
     }
 
     /**
-     * The inverse of an affine matrix (bottom row 0 0 0 1), {@code dest = m⁻¹}. Writing
-     * {@code m = [A t; 0 1]} with {@code A} its upper-left 3×3 block,
-     * {@code m⁻¹ = [A⁻¹  −A⁻¹·t; 0 1]}, and {@code A⁻¹ = adj(A) / det(A)} by 2×2 cofactors:
-     * about a third of the work of {@link #invert}. The singularity test is the 3×3 form of
-     * the one described there, {@code |det A| ≤ SINGULARITY_TOLERANCE · perm|A|}.
-     *
-     * @return {@code dest}
-     * @throws IllegalArgumentException if the bottom row of {@code m} is not (0, 0, 0, 1)
-     * @throws SingularMatrixException if {@code A} is singular to working precision, has a
-     *     NaN or infinite entry, or the inverse overflows; {@code dest} is then unchanged
+     * The slow path of {@link #invert}: refuses non-finite entries, equilibrates rows and
+     * columns by powers of two, inverts, applies the condition-number test, and scales the
+     * inverse back: with {@code B = D_r·m·D_c}, {@code m⁻¹ = D_c·B⁻¹·D_r}.
      */
-    public static double[] invertAffine(double[] m, double[] dest) {
-        checkLength(m, "m");
-        checkLength(dest, "dest");
-        if (m[12] != 0 || m[13] != 0 || m[14] != 0 || m[15] != 1) {
-            throw new IllegalArgumentException("FlatMatrix4.invertAffine: the bottom row must be (0, 0, 0, 1), but is ("
-                    + m[12] + ", " + m[13] + ", " + m[14] + ", " + m[15] + ")");
-        }
-        double a00 = m[0], a01 = m[1], a02 = m[2], t0 = m[3];
-        double a10 = m[4], a11 = m[5], a12 = m[6], t1 = m[7];
-        double a20 = m[8], a21 = m[9], a22 = m[10], t2 = m[11];
-        // Cofactors of the first column, shared by the determinant and the inverse.
-        double k00 = a11 * a22 - a12 * a21;
-        double k10 = a12 * a20 - a10 * a22;
-        double k20 = a10 * a21 - a11 * a20;
-        double det = a00 * k00 + a01 * k10 + a02 * k20;
-        // perm|A| <= product of the rows' 1-norms; the exact permanent only when needed.
-        double bound = (Math.abs(a00) + Math.abs(a01) + Math.abs(a02))
-                * (Math.abs(a10) + Math.abs(a11) + Math.abs(a12))
-                * (Math.abs(a20) + Math.abs(a21) + Math.abs(a22));
-        if (!(Math.abs(det) > SINGULARITY_TOLERANCE * bound)) {
-            checkInvertibleAffine(m, det, t0, t1, t2);
-        }
-        double inv = 1.0 / det;
-        double b00 = k00 * inv;
-        double b01 = (a02 * a21 - a01 * a22) * inv;
-        double b02 = (a01 * a12 - a02 * a11) * inv;
-        double b10 = k10 * inv;
-        double b11 = (a00 * a22 - a02 * a20) * inv;
-        double b12 = (a02 * a10 - a00 * a12) * inv;
-        double b20 = k20 * inv;
-        double b21 = (a01 * a20 - a00 * a21) * inv;
-        double b22 = (a00 * a11 - a01 * a10) * inv;
-        double u0 = -(b00 * t0 + b01 * t1 + b02 * t2);
-        double u1 = -(b10 * t0 + b11 * t1 + b12 * t2);
-        double u2 = -(b20 * t0 + b21 * t1 + b22 * t2);
-        if (!(b00 * 0 + b01 * 0 + b02 * 0 + b10 * 0 + b11 * 0 + b12 * 0 + b20 * 0 + b21 * 0 + b22 * 0
-                + u0 * 0 + u1 * 0 + u2 * 0 == 0)) {
-            throw notFinite(m, 12, "invertAffine", det);
-        }
-        dest[0] = b00; dest[1] = b01; dest[2] = b02; dest[3] = u0;
-        dest[4] = b10; dest[5] = b11; dest[6] = b12; dest[7] = u1;
-        dest[8] = b20; dest[9] = b21; dest[10] = b22; dest[11] = u2;
-        dest[12] = 0; dest[13] = 0; dest[14] = 0; dest[15] = 1;
-        return dest;
-    }
-
-    /**
-     * The permanent of {@code |m|}: the Laplace expansion of {@link #determinant} with every
-     * entry replaced by its absolute value and every sign by +. It bounds the rounding
-     * error of that expansion, which makes it the scale for the singularity test.
-     */
-    static double absolutePermanent(double[] m) {
-        double a00 = Math.abs(m[0]), a01 = Math.abs(m[1]), a02 = Math.abs(m[2]), a03 = Math.abs(m[3]);
-        double a10 = Math.abs(m[4]), a11 = Math.abs(m[5]), a12 = Math.abs(m[6]), a13 = Math.abs(m[7]);
-        double a20 = Math.abs(m[8]), a21 = Math.abs(m[9]), a22 = Math.abs(m[10]), a23 = Math.abs(m[11]);
-        double a30 = Math.abs(m[12]), a31 = Math.abs(m[13]), a32 = Math.abs(m[14]), a33 = Math.abs(m[15]);
-        return (a00 * a11 + a10 * a01) * (a22 * a33 + a32 * a23)
-                + (a00 * a12 + a10 * a02) * (a21 * a33 + a31 * a23)
-                + (a00 * a13 + a10 * a03) * (a21 * a32 + a31 * a22)
-                + (a01 * a12 + a11 * a02) * (a20 * a33 + a30 * a23)
-                + (a01 * a13 + a11 * a03) * (a20 * a32 + a30 * a22)
-                + (a02 * a13 + a12 * a03) * (a20 * a31 + a30 * a21);
-    }
-
-    /** The permanent of the absolute upper-left 3×3 block of {@code m}. */
-    static double absolutePermanent3(double[] m) {
-        double a00 = Math.abs(m[0]), a01 = Math.abs(m[1]), a02 = Math.abs(m[2]);
-        double a10 = Math.abs(m[4]), a11 = Math.abs(m[5]), a12 = Math.abs(m[6]);
-        double a20 = Math.abs(m[8]), a21 = Math.abs(m[9]), a22 = Math.abs(m[10]);
-        return a00 * (a11 * a22 + a12 * a21) + a01 * (a10 * a22 + a12 * a20) + a02 * (a10 * a21 + a11 * a20);
-    }
-
-    /** The slow path of {@link #invert}: decides with the exact permanent, or explains the refusal. */
-    private static void checkInvertible(double[] m, double det) {
+    private static void invertEquilibrated(double[] m, double[] dest, String operation) {
         for (int i = 0; i < 16; i++) {
             if (!Checks.finite(m[i])) {
-                throw new SingularMatrixException("FlatMatrix4.invert: entry (" + i / 4 + ", " + i % 4
+                throw new SingularMatrixException("FlatMatrix4." + operation + ": entry (" + i / 4 + ", " + i % 4
                         + ") is " + m[i] + "; only a finite matrix can be inverted");
             }
         }
-        double perm = absolutePermanent(m);
-        if (!(Math.abs(det) > SINGULARITY_TOLERANCE * perm)) {
-            throw new SingularMatrixException("FlatMatrix4.invert: the matrix is singular to working precision (|det| = "
-                    + Math.abs(det) + " <= " + SINGULARITY_TOLERANCE + " * perm|A| = " + perm + ")");
+        double[] b = m.clone();
+        int[] rowShift = new int[4];
+        int[] columnShift = new int[4];
+        for (int r = 0; r < 4; r++) {
+            double norm = Math.abs(b[4 * r]) + Math.abs(b[4 * r + 1]) + Math.abs(b[4 * r + 2]) + Math.abs(b[4 * r + 3]);
+            if (norm == 0) {
+                throw new SingularMatrixException("FlatMatrix4." + operation + ": the matrix is singular (row " + r
+                        + " is zero)");
+            }
+            rowShift[r] = -Math.getExponent(norm);
+            for (int c = 0; c < 4; c++) {
+                b[4 * r + c] = Math.scalb(b[4 * r + c], rowShift[r]);
+            }
         }
+        for (int c = 0; c < 4; c++) {
+            double max = Math.max(Math.max(Math.abs(b[c]), Math.abs(b[4 + c])), Math.max(Math.abs(b[8 + c]), Math.abs(b[12 + c])));
+            if (max == 0) {
+                throw new SingularMatrixException("FlatMatrix4." + operation + ": the matrix is singular (column " + c
+                        + " is zero)");
+            }
+            columnShift[c] = -Math.getExponent(max);
+            for (int r = 0; r < 4; r++) {
+                b[4 * r + c] = Math.scalb(b[4 * r + c], columnShift[c]);
+            }
+        }
+        double[] inverse = new double[16];
+        if (!cofactorInverse(b, inverse, 0.0)) {
+            throw new SingularMatrixException("FlatMatrix4." + operation + ": the matrix is singular (its determinant is 0)");
+        }
+        double condition = infinityNorm(b) * infinityNorm(inverse);
+        if (!(condition * SINGULARITY_TOLERANCE <= 1)) {
+            throw new SingularMatrixException("FlatMatrix4." + operation + ": the matrix is singular to working precision"
+                    + " (condition number of the equilibrated matrix " + (float) condition + " > 1/"
+                    + SINGULARITY_TOLERANCE + ")");
+        }
+        double[] result = new double[16];
+        for (int i = 0; i < 4; i++) {
+            for (int j = 0; j < 4; j++) {
+                double v = Math.scalb(inverse[4 * i + j], columnShift[i] + rowShift[j]);
+                if (!Checks.finite(v)) {
+                    throw new SingularMatrixException("FlatMatrix4." + operation + ": the inverse overflows (entry ("
+                            + i + ", " + j + ") exceeds " + Double.MAX_VALUE + ")");
+                }
+                result[4 * i + j] = v;
+            }
+        }
+        System.arraycopy(result, 0, dest, 0, 16);
     }
 
-    private static void checkInvertibleAffine(double[] m, double det, double t0, double t1, double t2) {
-        for (int i = 0; i < 12; i++) {
-            if (!Checks.finite(m[i])) {
-                throw new SingularMatrixException("FlatMatrix4.invertAffine: entry (" + i / 4 + ", " + i % 4
-                        + ") is " + m[i] + "; only a finite matrix can be inverted");
-            }
-        }
-        double perm = absolutePermanent3(m);
-        if (!(Math.abs(det) > SINGULARITY_TOLERANCE * perm)) {
-            throw new SingularMatrixException("FlatMatrix4.invertAffine: the 3x3 block is singular to working precision"
-                    + " (|det| = " + Math.abs(det) + " <= " + SINGULARITY_TOLERANCE + " * perm|A| = " + perm + ")");
-        }
+    /** The slow path of {@link #invertAffine}: the general one, with the bottom row set exactly. */
+    private static double[] invertAffineEquilibrated(double[] m, double[] dest) {
+        double[] result = new double[16];
+        invertEquilibrated(m, result, "invertAffine");
+        result[12] = 0;
+        result[13] = 0;
+        result[14] = 0;
+        result[15] = 1;
+        System.arraycopy(result, 0, dest, 0, 16);
+        return dest;
     }
 
-    /** Explains a non-finite inverse: a NaN or infinite input entry, or else overflow. */
-    private static SingularMatrixException notFinite(double[] m, int entries, String operation, double det) {
-        for (int i = 0; i < entries; i++) {
-            if (!Checks.finite(m[i])) {
-                return new SingularMatrixException("FlatMatrix4." + operation + ": entry (" + i / 4 + ", " + i % 4
-                        + ") is " + m[i] + "; only a finite matrix can be inverted");
-            }
+    /** The largest row 1-norm, {@code ‖m‖∞ = max_i Σ_j |m_ij|}. */
+    private static double infinityNorm(double[] m) {
+        double norm = 0;
+        for (int r = 0; r < 4; r++) {
+            norm = Math.max(norm, Math.abs(m[4 * r]) + Math.abs(m[4 * r + 1]) + Math.abs(m[4 * r + 2]) + Math.abs(m[4 * r + 3]));
         }
-        return new SingularMatrixException("FlatMatrix4." + operation + ": the inverse overflows (det = " + det + ")");
+        return norm;
     }
 
     static void checkLength(double[] array, String name) {

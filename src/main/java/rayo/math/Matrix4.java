@@ -331,7 +331,7 @@ public final class Matrix4 {
         if (!Checks.finite(rx, ry, rz, rw)) {
             throw new ArithmeticException("Matrix4.transform overflowed: the result is not finite");
         }
-        return new Vector4(rx, ry, rz, rw);
+        return Vector4.trusted(rx, ry, rz, rw);
     }
 
     /** Whether every entry differs from {@code other}'s by at most {@code tolerance}. */
@@ -392,6 +392,6 @@ public final class Matrix4 {
         if (!Checks.finite(x, y, z)) {
             throw new ArithmeticException("Matrix4." + operation + " overflowed: the result is not finite");
         }
-        return new Vector3(x, y, z);
+        return Vector3.trusted(x, y, z);
     }
 }

@@ -12,26 +12,59 @@ package rayo.math;
  * place; this type never changes. Components are always finite. Methods that treat the
  * quaternion as a rotation ({@link #rotate}, {@link #toMatrix}, {@link #slerp}) accept any
  * non-zero quaternion and use its direction: {@code q} and {@code k·q} rotate alike.
- *
- * @param w the scalar part {@code s}
- * @param x the i component of the vector part
- * @param y the j component of the vector part
- * @param z the k component of the vector part
  */
-public record Quaternion(double w, double x, double y, double z) {
+public final class Quaternion {
 
     private static final Quaternion IDENTITY = new Quaternion(1, 0, 0, 0);
     private static final String[] NAMES = {"w", "x", "y", "z"};
 
+    private final double w;
+    private final double x;
+    private final double y;
+    private final double z;
+
     /**
-     * Creates the quaternion {@code w + x·i + y·j + z·k}.
+     * Creates the quaternion {@code w + x·i + y·j + z·k}: scalar part {@code w}, vector
+     * part {@code (x, y, z)}.
      *
      * @throws IllegalArgumentException if a component is NaN or infinite
      */
-    public Quaternion {
+    public Quaternion(double w, double x, double y, double z) {
         if (!Checks.finite(w, x, y, z)) {
             throw Checks.nonFinite("Quaternion", NAMES, w, x, y, z);
         }
+        this.w = w;
+        this.x = x;
+        this.y = y;
+        this.z = z;
+    }
+
+    /** The unchecked constructor, for results already known to be finite. */
+    private Quaternion(double w, double x, double y, double z, boolean finite) {
+        this.w = w;
+        this.x = x;
+        this.y = y;
+        this.z = z;
+    }
+
+    /** The scalar part {@code s}. */
+    public double w() {
+        return w;
+    }
+
+    /** The i component of the vector part. */
+    public double x() {
+        return x;
+    }
+
+    /** The j component of the vector part. */
+    public double y() {
+        return y;
+    }
+
+    /** The k component of the vector part. */
+    public double z() {
+        return z;
     }
 
     /** The identity rotation (1, 0, 0, 0). */
@@ -121,17 +154,17 @@ public record Quaternion(double w, double x, double y, double z) {
         if (!Checks.finite(rw, rx, ry, rz)) {
             throw new ArithmeticException("Quaternion.multiply overflowed: the result is not finite");
         }
-        return new Quaternion(rw, rx, ry, rz);
+        return new Quaternion(rw, rx, ry, rz, true);
     }
 
     /** The conjugate {@code q* = (s, −v)}; the inverse of a unit quaternion. */
     public Quaternion conjugate() {
-        return new Quaternion(w, -x, -y, -z);
+        return new Quaternion(w, -x, -y, -z, true);
     }
 
     /** Returns {@code −q}, which is the same rotation as {@code q}. */
     public Quaternion negate() {
-        return new Quaternion(-w, -x, -y, -z);
+        return new Quaternion(-w, -x, -y, -z, true);
     }
 
     /**
@@ -143,7 +176,7 @@ public record Quaternion(double w, double x, double y, double z) {
         double n2 = normSquared();
         if (n2 >= 0x1p-1000 && n2 <= 0x1p1000) {
             double k = 1.0 / n2;
-            return new Quaternion(w * k, -x * k, -y * k, -z * k);
+            return new Quaternion(w * k, -x * k, -y * k, -z * k, true);
         }
         if (w == 0 && x == 0 && y == 0 && z == 0) {
             throw new ArithmeticException("Quaternion.inverse: the zero quaternion has no inverse");
@@ -196,7 +229,7 @@ public record Quaternion(double w, double x, double y, double z) {
             throw new ArithmeticException("Quaternion.normalize: the zero quaternion has no direction");
         }
         double k = 1.0 / n;
-        return new Quaternion(w * k, x * k, y * k, z * k);
+        return new Quaternion(w * k, x * k, y * k, z * k, true);
     }
 
     /**
@@ -214,7 +247,7 @@ public record Quaternion(double w, double x, double y, double z) {
     public Vector3 rotate(Vector3 v) {
         double n2 = w * w + x * x + y * y + z * z;
         if (!(n2 >= 0x1p-1000 && n2 <= 0x1p1000)) {
-            return normalize().rotate(v);
+            return normalize().rotate(v); // rescale a quaternion whose |q|² would over- or underflow
         }
         double k = 2.0 / n2;
         double vx = v.x();
@@ -229,7 +262,7 @@ public record Quaternion(double w, double x, double y, double z) {
         if (!Checks.finite(rx, ry, rz)) {
             throw new ArithmeticException("Quaternion.rotate overflowed: the result is not finite");
         }
-        return new Vector3(rx, ry, rz);
+        return Vector3.trusted(rx, ry, rz);
     }
 
     /**
@@ -245,26 +278,15 @@ public record Quaternion(double w, double x, double y, double z) {
      * @throws ArithmeticException if this is the zero quaternion
      */
     public Matrix4 toMatrix() {
-        double[] r = new double[16];
-        writeRotation(r);
-        r[15] = 1;
-        return Matrix4.trusted(r);
+        Quaternion q = inRotationRange() ? this : normalize();
+        return Matrix4.trusted(FlatMatrix4.translationRotationScale(0, 0, 0, q.w, q.x, q.y, q.z, 1, 1, 1,
+                new double[16]));
     }
 
-    /** Writes the rotation block into entries 0–2, 4–6, 8–10 of {@code r}; see {@link #toMatrix}. */
-    void writeRotation(double[] r) {
+    /** Whether {@code |q|²} is far enough from 0 and ∞ to be used in the formulas unscaled. */
+    boolean inRotationRange() {
         double n2 = normSquared();
-        if (!(n2 >= 0x1p-1000 && n2 <= 0x1p1000)) {
-            normalize().writeRotation(r);
-            return;
-        }
-        double k = 2.0 / n2;
-        double xx = x * x * k, yy = y * y * k, zz = z * z * k;
-        double xy = x * y * k, xz = x * z * k, yz = y * z * k;
-        double wx = w * x * k, wy = w * y * k, wz = w * z * k;
-        r[0] = 1 - (yy + zz); r[1] = xy - wz;       r[2] = xz + wy;
-        r[4] = xy + wz;       r[5] = 1 - (xx + zz); r[6] = yz - wx;
-        r[8] = xz - wy;       r[9] = yz + wx;       r[10] = 1 - (xx + yy);
+        return n2 >= 0x1p-1000 && n2 <= 0x1p1000;
     }
 
     /**
@@ -300,7 +322,7 @@ public record Quaternion(double w, double x, double y, double z) {
         double sincOmega = sinc(omega);
         double ka = (1 - t) * sinc((1 - t) * omega) / sincOmega;
         double kb = t * sinc(t * omega) / sincOmega;
-        return new Quaternion(ka * a.w + kb * b.w, ka * a.x + kb * b.x, ka * a.y + kb * b.y, ka * a.z + kb * b.z);
+        return new Quaternion(ka * a.w + kb * b.w, ka * a.x + kb * b.x, ka * a.y + kb * b.y, ka * a.z + kb * b.z, true);
     }
 
     /** {@code sin(x)/x}, with its Taylor series {@code 1 − x²/6 + x⁴/120} near 0. */

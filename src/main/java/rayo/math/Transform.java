@@ -45,42 +45,22 @@ public final class Transform {
      * <pre>
      * M   = [r_ij·s_j        | t        ]      M⁻¹ = [r_ji / s_i | −(S⁻¹Rᵀ)·t]
      * </pre>
+     * The arithmetic is {@link FlatMatrix4#translationRotationScale} and
+     * {@link FlatMatrix4#translationRotationScaleInverse}, which hot loops can call directly.
      *
      * @throws IllegalArgumentException if a scale component is zero (the transform would
      *     flatten space and have no inverse)
-     * @throws ArithmeticException if the rotation is the zero quaternion
+     * @throws ArithmeticException if the rotation is the zero quaternion, or a scale is so
+     *     close to zero that the inverse overflows
      */
     public static Transform trs(Vector3 translation, Quaternion rotation, Vector3 scale) {
-        double sx = scale.x();
-        double sy = scale.y();
-        double sz = scale.z();
-        if (sx == 0 || sy == 0 || sz == 0) {
-            throw new IllegalArgumentException("Transform.trs: scale " + scale
-                    + " has a zero component, which flattens space and has no inverse");
-        }
-        double[] r = new double[16];
-        rotation.writeRotation(r);
-        double tx = translation.x();
-        double ty = translation.y();
-        double tz = translation.z();
-        double[] m = {
-            r[0] * sx, r[1] * sy, r[2] * sz, tx,
-            r[4] * sx, r[5] * sy, r[6] * sz, ty,
-            r[8] * sx, r[9] * sy, r[10] * sz, tz,
-            0, 0, 0, 1};
-        // S⁻¹·Rᵀ: row i of Rᵀ (column i of R) divided by s_i.
-        double ix = 1 / sx;
-        double iy = 1 / sy;
-        double iz = 1 / sz;
-        double i00 = r[0] * ix, i01 = r[4] * ix, i02 = r[8] * ix;
-        double i10 = r[1] * iy, i11 = r[5] * iy, i12 = r[9] * iy;
-        double i20 = r[2] * iz, i21 = r[6] * iz, i22 = r[10] * iz;
-        double[] inv = {
-            i00, i01, i02, -(i00 * tx + i01 * ty + i02 * tz),
-            i10, i11, i12, -(i10 * tx + i11 * ty + i12 * tz),
-            i20, i21, i22, -(i20 * tx + i21 * ty + i22 * tz),
-            0, 0, 0, 1};
-        return fromTrusted(m, inv, "Transform.trs");
+        Quaternion q = rotation.inRotationRange() ? rotation : rotation.normalize();
+        double[] m = FlatMatrix4.translationRotationScale(translation.x(), translation.y(), translation.z(),
+                q.w(), q.x(), q.y(), q.z(), scale.x(), scale.y(), scale.z(), new double[16]);
+        double[] inv = FlatMatrix4.translationRotationScaleInverse(translation.x(), translation.y(), translation.z(),
+                q.w(), q.x(), q.y(), q.z(), scale.x(), scale.y(), scale.z(), new double[16]);
+        return new Transform(Matrix4.trusted(m), Matrix4.trusted(inv),
+                Matrix4.trusted(FlatMatrix4.transpose(inv, new double[16])));
     }
 
     /**
@@ -205,16 +185,5 @@ public final class Transform {
     @Override
     public String toString() {
         return "Transform" + matrix;
-    }
-
-    /** Builds a transform from arrays computed here, refusing overflowed entries. */
-    private static Transform fromTrusted(double[] m, double[] inv, String operation) {
-        for (int i = 0; i < 16; i++) {
-            if (!Checks.finite(m[i]) || !Checks.finite(inv[i])) {
-                throw new ArithmeticException(operation + " overflowed: the scale is too large or too small to invert");
-            }
-        }
-        Matrix4 inverse = Matrix4.trusted(inv);
-        return new Transform(Matrix4.trusted(m), inverse, inverse.transpose());
     }
 }

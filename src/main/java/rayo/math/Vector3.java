@@ -8,12 +8,8 @@ package rayo.math;
  * vector and leaves {@code a} and {@code b} as they were. Components are always finite
  * (the constructor refuses NaN and ±∞) and every operation whose result would overflow
  * throws an {@link ArithmeticException}.
- *
- * @param x the X component
- * @param y the Y component
- * @param z the Z component
  */
-public record Vector3(double x, double y, double z) {
+public final class Vector3 {
 
     /** The zero vector (0, 0, 0). */
     public static final Vector3 ZERO = new Vector3(0, 0, 0);
@@ -26,15 +22,52 @@ public record Vector3(double x, double y, double z) {
 
     private static final String[] NAMES = {"x", "y", "z"};
 
+    private final double x;
+    private final double y;
+    private final double z;
+
     /**
      * Creates the vector (x, y, z).
      *
      * @throws IllegalArgumentException if a component is NaN or infinite
      */
-    public Vector3 {
+    public Vector3(double x, double y, double z) {
         if (!Checks.finite(x, y, z)) {
             throw Checks.nonFinite("Vector3", NAMES, x, y, z);
         }
+        this.x = x;
+        this.y = y;
+        this.z = z;
+    }
+
+    /**
+     * The unchecked constructor, for results already known to be finite: each result is
+     * checked once, where the operation that made it can name itself in the message.
+     */
+    private Vector3(double x, double y, double z, boolean finite) {
+        this.x = x;
+        this.y = y;
+        this.z = z;
+    }
+
+    /** Wraps components the caller has already checked; package-private, see the private constructor. */
+    static Vector3 trusted(double x, double y, double z) {
+        return new Vector3(x, y, z, true);
+    }
+
+    /** The X component. */
+    public double x() {
+        return x;
+    }
+
+    /** The Y component. */
+    public double y() {
+        return y;
+    }
+
+    /** The Z component. */
+    public double z() {
+        return z;
     }
 
     /** Returns {@code this + v}, component by component. */
@@ -59,7 +92,7 @@ public record Vector3(double x, double y, double z) {
 
     /** Returns {@code -this}. */
     public Vector3 negate() {
-        return new Vector3(-x, -y, -z);
+        return new Vector3(-x, -y, -z, true);
     }
 
     /**
@@ -127,7 +160,7 @@ public record Vector3(double x, double y, double z) {
         double m2 = x * x + y * y + z * z;
         if (m2 >= 0x1p-1000 && m2 <= 0x1p1000) {
             double inv = 1.0 / Math.sqrt(m2);
-            return new Vector3(x * inv, y * inv, z * inv);
+            return new Vector3(x * inv, y * inv, z * inv, true);
         }
         return rescaledNormalize();
     }
@@ -144,12 +177,12 @@ public record Vector3(double x, double y, double z) {
 
     /** The component-wise minimum, as used to grow a bounding box. */
     public Vector3 min(Vector3 v) {
-        return new Vector3(Math.min(x, v.x), Math.min(y, v.y), Math.min(z, v.z));
+        return new Vector3(Math.min(x, v.x), Math.min(y, v.y), Math.min(z, v.z), true);
     }
 
     /** The component-wise maximum, as used to grow a bounding box. */
     public Vector3 max(Vector3 v) {
-        return new Vector3(Math.max(x, v.x), Math.max(y, v.y), Math.max(z, v.z));
+        return new Vector3(Math.max(x, v.x), Math.max(y, v.y), Math.max(z, v.z), true);
     }
 
     /**
@@ -221,7 +254,7 @@ public record Vector3(double x, double y, double z) {
         if (!Checks.finite(x, y, z)) {
             throw overflow(operation);
         }
-        return new Vector3(x, y, z);
+        return new Vector3(x, y, z, true);
     }
 
     private static ArithmeticException overflow(String operation) {
@@ -249,6 +282,6 @@ public record Vector3(double x, double y, double z) {
         double b = y / s;
         double c = z / s;
         double inv = 1.0 / Math.sqrt(a * a + b * b + c * c);
-        return new Vector3(a * inv, b * inv, c * inv);
+        return new Vector3(a * inv, b * inv, c * inv, true);
     }
 }

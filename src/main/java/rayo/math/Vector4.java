@@ -13,25 +13,63 @@ package rayo.math;
  * Arithmetic is plain 4-component arithmetic, w included: the difference of two points is
  * a direction (w = 0), the sum of two points has w = 2 and {@link #toCartesian()} divides
  * it back. Components are always finite.
- *
- * @param x the X component
- * @param y the Y component
- * @param z the Z component
- * @param w the homogeneous coordinate: 1 for points, 0 for directions
  */
-public record Vector4(double x, double y, double z, double w) {
+public final class Vector4 {
 
     private static final String[] NAMES = {"x", "y", "z", "w"};
 
+    private final double x;
+    private final double y;
+    private final double z;
+    private final double w;
+
     /**
-     * Creates the vector (x, y, z, w).
+     * Creates the vector (x, y, z, w), with {@code w} the homogeneous coordinate: 1 for
+     * points, 0 for directions.
      *
      * @throws IllegalArgumentException if a component is NaN or infinite
      */
-    public Vector4 {
+    public Vector4(double x, double y, double z, double w) {
         if (!Checks.finite(x, y, z, w)) {
             throw Checks.nonFinite("Vector4", NAMES, x, y, z, w);
         }
+        this.x = x;
+        this.y = y;
+        this.z = z;
+        this.w = w;
+    }
+
+    /** The unchecked constructor, for results already known to be finite. */
+    private Vector4(double x, double y, double z, double w, boolean finite) {
+        this.x = x;
+        this.y = y;
+        this.z = z;
+        this.w = w;
+    }
+
+    /** Wraps components the caller has already checked. */
+    static Vector4 trusted(double x, double y, double z, double w) {
+        return new Vector4(x, y, z, w, true);
+    }
+
+    /** The X component. */
+    public double x() {
+        return x;
+    }
+
+    /** The Y component. */
+    public double y() {
+        return y;
+    }
+
+    /** The Z component. */
+    public double z() {
+        return z;
+    }
+
+    /** The homogeneous coordinate: 1 for points, 0 for directions. */
+    public double w() {
+        return w;
     }
 
     /** The point (x, y, z, 1). */
@@ -81,7 +119,7 @@ public record Vector4(double x, double y, double z, double w) {
 
     /** Returns {@code −this}. */
     public Vector4 negate() {
-        return new Vector4(-x, -y, -z, -w);
+        return new Vector4(-x, -y, -z, -w, true);
     }
 
     /**
@@ -129,17 +167,17 @@ public record Vector4(double x, double y, double z, double w) {
         if (m == 0.0) {
             throw new ArithmeticException("Vector4.normalize: the zero vector has no direction");
         }
-        return new Vector4(x / m, y / m, z / m, w / m);
+        return new Vector4(x / m, y / m, z / m, w / m, true);
     }
 
     /** The component-wise minimum. */
     public Vector4 min(Vector4 v) {
-        return new Vector4(Math.min(x, v.x), Math.min(y, v.y), Math.min(z, v.z), Math.min(w, v.w));
+        return new Vector4(Math.min(x, v.x), Math.min(y, v.y), Math.min(z, v.z), Math.min(w, v.w), true);
     }
 
     /** The component-wise maximum. */
     public Vector4 max(Vector4 v) {
-        return new Vector4(Math.max(x, v.x), Math.max(y, v.y), Math.max(z, v.z), Math.max(w, v.w));
+        return new Vector4(Math.max(x, v.x), Math.max(y, v.y), Math.max(z, v.z), Math.max(w, v.w), true);
     }
 
     /**
@@ -155,7 +193,7 @@ public record Vector4(double x, double y, double z, double w) {
 
     /** The first three components (x, y, z), ignoring w. */
     public Vector3 xyz() {
-        return new Vector3(x, y, z);
+        return Vector3.trusted(x, y, z);
     }
 
     /**
@@ -206,13 +244,13 @@ public record Vector4(double x, double y, double z, double w) {
         if (!Checks.finite(x, y, z, w)) {
             throw new ArithmeticException("Vector4." + operation + " overflowed: the result is not finite");
         }
-        return new Vector4(x, y, z, w);
+        return new Vector4(x, y, z, w, true);
     }
 
     private static Vector3 result3(double x, double y, double z) {
         if (!Checks.finite(x, y, z)) {
             throw new ArithmeticException("Vector4.toCartesian overflowed: w is too small for x, y, z");
         }
-        return new Vector3(x, y, z);
+        return Vector3.trusted(x, y, z);
     }
 }

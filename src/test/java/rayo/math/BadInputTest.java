@@ -90,23 +90,44 @@ class BadInputTest {
     }
 
     @Test
-    @DisplayName("singular up to rounding is singular: a row that is the sum of two others")
+    @DisplayName("singular up to rounding is singular: a row that is a combination of the others")
     void singularUpToRounding() {
-        // Row 3 = row 0 + row 1, in values that do not add exactly in binary: a plain det == 0
-        // test, vecmath and JOML all return an "inverse" with entries near 1e16 here.
-        double[] a = {0.1, 0.7, 0.3, 0.9,
-                      0.2, 0.3, 0.7, 0.1,
-                      0.5, 0.6, 0.2, 0.8,
-                      0, 0, 0, 0};
-        for (int c = 0; c < 4; c++) {
-            a[12 + c] = a[c] + a[4 + c];
+        RandomInputs in = new RandomInputs(30);
+        int vecmathBlewUp = 0;
+        for (int i = 0; i < 1_000; i++) {
+            // Row 3 = α·row 0 + β·row 1 + γ·row 2, rounded: singular but for the rounding.
+            double[] a = new double[16];
+            for (int k = 0; k < 12; k++) {
+                a[k] = in.uniform(-1, 1);
+            }
+            double alpha = in.uniform(-1, 1);
+            double beta = in.uniform(-1, 1);
+            double gamma = in.uniform(-1, 1);
+            for (int c = 0; c < 4; c++) {
+                a[12 + c] = alpha * a[c] + beta * a[4 + c] + gamma * a[8 + c];
+            }
+            double[] dest = new double[16];
+            assertRefused(SingularMatrixException.class, "singular", () -> FlatMatrix4.invert(a, dest));
+            assertArrayEquals(new double[16], dest, "dest must be untouched on failure");
+            assertRefused(SingularMatrixException.class, "singular", () -> Matrix4.of(a).inverse());
+            // The course's reference returns an "inverse" for most of these, with huge entries.
+            javax.vecmath.Matrix4d reference = new javax.vecmath.Matrix4d(a);
+            try {
+                reference.invert();
+                double largest = 0;
+                for (int r = 0; r < 4; r++) {
+                    for (int c = 0; c < 4; c++) {
+                        largest = Math.max(largest, Math.abs(reference.getElement(r, c)));
+                    }
+                }
+                if (largest > 1e12) {
+                    vecmathBlewUp++;
+                }
+            } catch (javax.vecmath.SingularMatrixException refusedToo) {
+                // vecmath refuses only exact zeros of its LU pivots.
+            }
         }
-        double det = FlatMatrix4.determinant(a);
-        assertTrue(det != 0 && Math.abs(det) < 1e-15, "rounding leaves a tiny non-zero determinant: " + det);
-        assertRefused(SingularMatrixException.class, "singular to working precision", () -> Matrix4.of(a).inverse());
-        double[] dest = new double[16];
-        assertRefused(SingularMatrixException.class, "singular to working precision", () -> FlatMatrix4.invert(a, dest));
-        assertArrayEquals(new double[16], dest, "dest must be untouched on failure");
+        assertTrue(vecmathBlewUp > 500, "vecmath should return 1e12+ entries for most: " + vecmathBlewUp);
     }
 
     @Test

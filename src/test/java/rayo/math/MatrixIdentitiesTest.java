@@ -134,7 +134,7 @@ class MatrixIdentitiesTest {
             assertEquals(ab.transpose(), b.transpose().multiply(a.transpose()));
             // The cofactor expansion's rounding error is a small multiple of ε·perm|AB|.
             assertEquals(a.determinant() * b.determinant(), ab.determinant(),
-                    1e-14 * FlatMatrix4.absolutePermanent(ab.toArray()));
+                    1e-14 * VecmathDifferentialTest.permanent(ab.toArray()));
         }
     }
 

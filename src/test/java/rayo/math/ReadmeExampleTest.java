@@ -57,7 +57,7 @@ class ReadmeExampleTest {
         assertEquals("true true", lines[2]);
         assertEquals(0, Double.parseDouble(lines[3]), 1e-15);
         assertEquals("true", lines[4]);
-        assertTrue(lines[5].startsWith("FlatMatrix4.invert: the matrix is singular to working precision"), lines[5]);
+        assertTrue(lines[5].startsWith("FlatMatrix4.invert: the matrix is singular"), lines[5]);
     }
 
     @Test
