@@ -158,6 +158,11 @@
               <excludes>
                 <exclude>module-info.java</exclude>
               </excludes>
+              <!-- javac still finds module-info.java through the source path; let the module read the class path. -->
+              <compilerArgs combine.children="append">
+                <arg>--add-reads</arg>
+                <arg>rayo=ALL-UNNAMED</arg>
+              </compilerArgs>
               <annotationProcessorPaths>
                 <path>
                   <groupId>org.openjdk.jmh</groupId>

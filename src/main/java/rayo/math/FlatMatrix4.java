@@ -12,13 +12,13 @@ package rayo.math;
  *
  * <h2>Accuracy of the inverse</h2>
  * The inverse is {@code adj(A)/det(A)}, every cofactor expanded over twelve 2×2
- * sub-determinants. Those are computed with Kahan's difference of products
- * ({@code a·d − b·c} with the rounding error of {@code b·c} recovered by a fused
- * multiply-add), as pbrt-v4 does, so each is exact to about one ulp. Without that, a matrix
- * with several small singular values loses accuracy like {@code ε·κ²} instead of
- * {@code ε·κ} (κ the condition number); with it the inverse is about as accurate as
- * vecmath's LU decomposition. {@link Math#fma} is a single instruction on every x86-64
- * processor since 2013 and on every 64-bit ARM.
+ * sub-determinants, the same arithmetic as JOML's. Cofactors alone can lose accuracy like
+ * {@code ε/|det|} rather than {@code ε·κ} (κ the condition number) when a matrix has several
+ * small singular values, because every minor then cancels. So the fast path is taken only
+ * when {@code |det| > 1e-5·∏‖row_i‖₁}, which bounds that loss by about {@code 1e5·ε ≈ 1e-11}
+ * (and in practice keeps the error near {@code ε·κ}); every other matrix is equilibrated and
+ * its inverse refined by Newton's iteration {@code X ← X + X(I − A·X)}, which brings the
+ * error back to about {@code ε·κ}, as accurate as vecmath's LU decomposition.
  */
 public final class FlatMatrix4 {
 
@@ -32,15 +32,28 @@ public final class FlatMatrix4 {
     public static final double SINGULARITY_TOLERANCE = 1e-12;
 
     /**
-     * The cheap sufficient test: {@code |det A| > 1e-6 · ∏‖row_i‖₁} proves the
-     * row-equilibrated condition number is below {@code 16 / 1e-6 = 1.6e7}, far inside the
-     * tolerance, so the inverse is accepted without computing the condition number.
+     * The cheap sufficient test: {@code |det A| > 1e-5 · ∏(‖row_i‖₁ + 2⁻³⁰⁰)} proves the
+     * row-equilibrated condition number is below {@code 16 / 1e-5 = 1.6e6}, far inside the
+     * tolerance, and the cofactor error below about {@code 1e5·ε}, so the inverse is accepted
+     * without computing the condition number.
      */
-    private static final double WELL_CONDITIONED = 1e-6;
+    private static final double WELL_CONDITIONED = 1e-5;
 
-    /** Row norms outside [2⁻³⁰⁰, 2³⁰⁰] take the equilibrated path, where nothing can overflow. */
-    private static final double LOW = 0x1p-300;
-    private static final double HIGH = 0x1p300;
+    /**
+     * Added to every row norm in the cheap test: a row whose norm is below about
+     * {@code 1e-5 · FLOOR} then fails it, so no accepted row is small enough for its inverse
+     * entries ({@code ≤ 1e5 / ‖row‖₁}) to overflow.
+     */
+    private static final double FLOOR = 0x1p-300;
+
+    /**
+     * Bounds on {@code ∏‖row_i‖₁} and on {@code |det|} in the cheap test: with every row
+     * norm above the floor, no product of two or three rows (the sub-determinants and the
+     * cofactors) can overflow, and an overflowed sub-determinant shows as an infinite or NaN
+     * determinant, which fails the test.
+     */
+    private static final double MAX_BOUND = 0x1p700;
+    private static final double MAX_DET = 0x1p701;
 
     private FlatMatrix4() {
     }
@@ -111,6 +124,48 @@ public final class FlatMatrix4 {
     }
 
     /**
+     * The product of two affine matrices (bottom rows 0 0 0 1), {@code dest = a · b}: with
+     * {@code a = [A s; 0 1]} and {@code b = [B t; 0 1]}, {@code a·b = [A·B  A·t + s; 0 1]}.
+     * The bottom row is known, so 36 multiplications instead of 64.
+     *
+     * @return {@code dest}
+     * @throws IllegalArgumentException if the bottom row of {@code a} or {@code b} is not
+     *     (0, 0, 0, 1)
+     */
+    public static double[] multiplyAffine(double[] a, double[] b, double[] dest) {
+        checkLength(a, "a");
+        checkLength(b, "b");
+        checkLength(dest, "dest");
+        if (!(a[12] == 0 & a[13] == 0 & a[14] == 0 & a[15] == 1 & b[12] == 0 & b[13] == 0 & b[14] == 0 & b[15] == 1)) {
+            throw new IllegalArgumentException("FlatMatrix4.multiplyAffine: both bottom rows must be (0, 0, 0, 1)");
+        }
+        // Read all inputs before writing, so dest may be a or b.
+        double a00 = a[0], a01 = a[1], a02 = a[2], a03 = a[3];
+        double a10 = a[4], a11 = a[5], a12 = a[6], a13 = a[7];
+        double a20 = a[8], a21 = a[9], a22 = a[10], a23 = a[11];
+        double b00 = b[0], b01 = b[1], b02 = b[2], b03 = b[3];
+        double b10 = b[4], b11 = b[5], b12 = b[6], b13 = b[7];
+        double b20 = b[8], b21 = b[9], b22 = b[10], b23 = b[11];
+        double c00 = a00 * b00 + a01 * b10 + a02 * b20;
+        double c01 = a00 * b01 + a01 * b11 + a02 * b21;
+        double c02 = a00 * b02 + a01 * b12 + a02 * b22;
+        double c03 = a00 * b03 + a01 * b13 + a02 * b23 + a03;
+        double c10 = a10 * b00 + a11 * b10 + a12 * b20;
+        double c11 = a10 * b01 + a11 * b11 + a12 * b21;
+        double c12 = a10 * b02 + a11 * b12 + a12 * b22;
+        double c13 = a10 * b03 + a11 * b13 + a12 * b23 + a13;
+        double c20 = a20 * b00 + a21 * b10 + a22 * b20;
+        double c21 = a20 * b01 + a21 * b11 + a22 * b21;
+        double c22 = a20 * b02 + a21 * b12 + a22 * b22;
+        double c23 = a20 * b03 + a21 * b13 + a22 * b23 + a23;
+        dest[0] = c00; dest[1] = c01; dest[2] = c02; dest[3] = c03;
+        dest[4] = c10; dest[5] = c11; dest[6] = c12; dest[7] = c13;
+        dest[8] = c20; dest[9] = c21; dest[10] = c22; dest[11] = c23;
+        dest[12] = 0; dest[13] = 0; dest[14] = 0; dest[15] = 1;
+        return dest;
+    }
+
+    /**
      * The transpose {@code dest = mᵀ}, {@code b_ij = a_ji}.
      *
      * @return {@code dest}
@@ -133,8 +188,7 @@ public final class FlatMatrix4 {
      * The determinant, by Laplace expansion along the first two rows: six 2×2
      * sub-determinants {@code s_i} of rows 0–1 times their complementary 2×2
      * sub-determinants {@code c_i} of rows 2–3,
-     * {@code det = s0·c5 − s1·c4 + s2·c3 + s3·c2 − s4·c1 + s5·c0}, each sub-determinant
-     * exact to about one ulp (see the class comment).
+     * {@code det = s0·c5 − s1·c4 + s2·c3 + s3·c2 − s4·c1 + s5·c0}.
      */
     public static double determinant(double[] m) {
         checkLength(m, "m");
@@ -142,12 +196,19 @@ public final class FlatMatrix4 {
         double a10 = m[4], a11 = m[5], a12 = m[6], a13 = m[7];
         double a20 = m[8], a21 = m[9], a22 = m[10], a23 = m[11];
         double a30 = m[12], a31 = m[13], a32 = m[14], a33 = m[15];
-        return differenceOfProducts(a00, a11, a10, a01) * differenceOfProducts(a22, a33, a32, a23)
-                - differenceOfProducts(a00, a12, a10, a02) * differenceOfProducts(a21, a33, a31, a23)
-                + differenceOfProducts(a00, a13, a10, a03) * differenceOfProducts(a21, a32, a31, a22)
-                + differenceOfProducts(a01, a12, a11, a02) * differenceOfProducts(a20, a33, a30, a23)
-                - differenceOfProducts(a01, a13, a11, a03) * differenceOfProducts(a20, a32, a30, a22)
-                + differenceOfProducts(a02, a13, a12, a03) * differenceOfProducts(a20, a31, a30, a21);
+        double s0 = a00 * a11 - a10 * a01;
+        double s1 = a00 * a12 - a10 * a02;
+        double s2 = a00 * a13 - a10 * a03;
+        double s3 = a01 * a12 - a11 * a02;
+        double s4 = a01 * a13 - a11 * a03;
+        double s5 = a02 * a13 - a12 * a03;
+        double c5 = a22 * a33 - a32 * a23;
+        double c4 = a21 * a33 - a31 * a23;
+        double c3 = a21 * a32 - a31 * a22;
+        double c2 = a20 * a33 - a30 * a23;
+        double c1 = a20 * a32 - a30 * a22;
+        double c0 = a20 * a31 - a30 * a21;
+        return s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
     }
 
     /**
@@ -168,7 +229,8 @@ public final class FlatMatrix4 {
      * matrix is refused when {@code ‖B‖∞·‖B⁻¹‖∞ > 1/SINGULARITY_TOLERANCE}. Equilibrating
      * the columns is what keeps a large translation from making a well-conditioned affine
      * matrix look singular. Almost every matrix is accepted at once by a cheap sufficient
-     * test, {@code |det| > 1e-6·∏‖row_i‖₁}; only the rest pay for the equilibration.
+     * test, {@code |det| > 1e-5·∏‖row_i‖₁}; only the rest pay for the equilibration and the
+     * refinement described in the class comment.
      *
      * @return {@code dest}
      * @throws SingularMatrixException if {@code m} is singular to working precision, has a
@@ -188,8 +250,8 @@ public final class FlatMatrix4 {
      * {@code m = [A t; 0 1]} with {@code A} its upper-left 3×3 block,
      * {@code m⁻¹ = [A⁻¹  −A⁻¹·t; 0 1]}, and {@code A⁻¹ = adj(A) / det(A)} by nine 2×2
      * cofactors: about a third of the work of {@link #invert}. It is accepted at once when
-     * {@code |det A| > 1e-6·∏‖row_i(A)‖₁}; otherwise it takes the equilibrated path and
-     * condition-number test of {@link #invert}.
+     * {@code |det A| > 1e-5·∏‖row_i(A)‖₁}; otherwise it takes the equilibrated, refined path
+     * and the condition-number test of {@link #invert}.
      *
      * @return {@code dest}
      * @throws IllegalArgumentException if the bottom row of {@code m} is not (0, 0, 0, 1)
@@ -199,35 +261,33 @@ public final class FlatMatrix4 {
     public static double[] invertAffine(double[] m, double[] dest) {
         checkLength(m, "m");
         checkLength(dest, "dest");
-        if (m[12] != 0 || m[13] != 0 || m[14] != 0 || m[15] != 1) {
-            throw new IllegalArgumentException("FlatMatrix4.invertAffine: the bottom row must be (0, 0, 0, 1), but is ("
-                    + m[12] + ", " + m[13] + ", " + m[14] + ", " + m[15] + ")");
-        }
+        boolean affine = m[12] == 0 & m[13] == 0 & m[14] == 0 & m[15] == 1;
         double a00 = m[0], a01 = m[1], a02 = m[2], t0 = m[3];
         double a10 = m[4], a11 = m[5], a12 = m[6], t1 = m[7];
         double a20 = m[8], a21 = m[9], a22 = m[10], t2 = m[11];
-        double r0 = Math.abs(a00) + Math.abs(a01) + Math.abs(a02);
-        double r1 = Math.abs(a10) + Math.abs(a11) + Math.abs(a12);
-        double r2 = Math.abs(a20) + Math.abs(a21) + Math.abs(a22);
-        // The nine cofactors, each a 2×2 determinant exact to about one ulp.
-        double k00 = differenceOfProducts(a11, a22, a12, a21);
-        double k10 = differenceOfProducts(a12, a20, a10, a22);
-        double k20 = differenceOfProducts(a10, a21, a11, a20);
+        // The cofactors of the first column, shared by the determinant and the inverse.
+        double k00 = a11 * a22 - a12 * a21;
+        double k10 = a12 * a20 - a10 * a22;
+        double k20 = a10 * a21 - a11 * a20;
         double det = a00 * k00 + a01 * k10 + a02 * k20;
-        boolean inRange = r0 >= LOW & r0 <= HIGH & r1 >= LOW & r1 <= HIGH & r2 >= LOW & r2 <= HIGH;
-        if (!(Math.abs(det) > WELL_CONDITIONED * (r0 * r1 * r2)) | !inRange) {
+        double bound = (Math.abs(a00) + Math.abs(a01) + Math.abs(a02) + FLOOR)
+                * (Math.abs(a10) + Math.abs(a11) + Math.abs(a12) + FLOOR)
+                * (Math.abs(a20) + Math.abs(a21) + Math.abs(a22) + FLOOR);
+        double absDet = Math.abs(det);
+        // One branch for the rare cases: not affine, ill-conditioned, extreme range, NaN.
+        if (!affine | !(absDet > WELL_CONDITIONED * bound) | !(bound <= MAX_BOUND) | !(absDet <= MAX_DET)) {
             return invertAffineEquilibrated(m, dest);
         }
         double inv = 1.0 / det;
         double b00 = k00 * inv;
-        double b01 = differenceOfProducts(a02, a21, a01, a22) * inv;
-        double b02 = differenceOfProducts(a01, a12, a02, a11) * inv;
+        double b01 = (a02 * a21 - a01 * a22) * inv;
+        double b02 = (a01 * a12 - a02 * a11) * inv;
         double b10 = k10 * inv;
-        double b11 = differenceOfProducts(a00, a22, a02, a20) * inv;
-        double b12 = differenceOfProducts(a02, a10, a00, a12) * inv;
+        double b11 = (a00 * a22 - a02 * a20) * inv;
+        double b12 = (a02 * a10 - a00 * a12) * inv;
         double b20 = k20 * inv;
-        double b21 = differenceOfProducts(a01, a20, a00, a21) * inv;
-        double b22 = differenceOfProducts(a00, a11, a01, a10) * inv;
+        double b21 = (a01 * a20 - a00 * a21) * inv;
+        double b22 = (a00 * a11 - a01 * a10) * inv;
         double u0 = -(b00 * t0 + b01 * t1 + b02 * t2);
         double u1 = -(b10 * t0 + b11 * t1 + b12 * t2);
         double u2 = -(b20 * t0 + b21 * t1 + b22 * t2);
@@ -332,20 +392,10 @@ public final class FlatMatrix4 {
     }
 
     /**
-     * {@code a·b − c·d} to within about 1.5 ulp (Kahan): the rounding error of {@code c·d}
-     * is recovered exactly with a fused multiply-add and added back, so the cancellation in
-     * a nearly singular 2×2 block costs no accuracy.
-     */
-    static double differenceOfProducts(double a, double b, double c, double d) {
-        double cd = c * d;
-        double error = Math.fma(-c, d, cd);
-        return Math.fma(a, b, -cd) + error;
-    }
-
-    /**
      * The cofactor inverse of {@code m} into {@code dest}, if the cheap test
-     * {@code |det| > minRatio·∏‖row_i‖₁} passes and every row's 1-norm lies in
-     * [2⁻³⁰⁰, 2³⁰⁰] (which rules out overflow); otherwise {@code dest} is left alone.
+     * {@code |det| > minRatio·∏(‖row_i‖₁ + FLOOR)} passes and neither the bound nor the
+     * determinant is too large (which rules out overflow); otherwise {@code dest} is left
+     * alone.
      *
      * @return whether {@code dest} was written
      */
@@ -354,28 +404,27 @@ public final class FlatMatrix4 {
         double a10 = m[4], a11 = m[5], a12 = m[6], a13 = m[7];
         double a20 = m[8], a21 = m[9], a22 = m[10], a23 = m[11];
         double a30 = m[12], a31 = m[13], a32 = m[14], a33 = m[15];
-        double r0 = Math.abs(a00) + Math.abs(a01) + Math.abs(a02) + Math.abs(a03);
-        double r1 = Math.abs(a10) + Math.abs(a11) + Math.abs(a12) + Math.abs(a13);
-        double r2 = Math.abs(a20) + Math.abs(a21) + Math.abs(a22) + Math.abs(a23);
-        double r3 = Math.abs(a30) + Math.abs(a31) + Math.abs(a32) + Math.abs(a33);
         // 2×2 sub-determinants of rows 0–1 (s) and of rows 2–3 (c).
-        double s0 = differenceOfProducts(a00, a11, a10, a01);
-        double s1 = differenceOfProducts(a00, a12, a10, a02);
-        double s2 = differenceOfProducts(a00, a13, a10, a03);
-        double s3 = differenceOfProducts(a01, a12, a11, a02);
-        double s4 = differenceOfProducts(a01, a13, a11, a03);
-        double s5 = differenceOfProducts(a02, a13, a12, a03);
-        double c5 = differenceOfProducts(a22, a33, a32, a23);
-        double c4 = differenceOfProducts(a21, a33, a31, a23);
-        double c3 = differenceOfProducts(a21, a32, a31, a22);
-        double c2 = differenceOfProducts(a20, a33, a30, a23);
-        double c1 = differenceOfProducts(a20, a32, a30, a22);
-        double c0 = differenceOfProducts(a20, a31, a30, a21);
+        double s0 = a00 * a11 - a10 * a01;
+        double s1 = a00 * a12 - a10 * a02;
+        double s2 = a00 * a13 - a10 * a03;
+        double s3 = a01 * a12 - a11 * a02;
+        double s4 = a01 * a13 - a11 * a03;
+        double s5 = a02 * a13 - a12 * a03;
+        double c5 = a22 * a33 - a32 * a23;
+        double c4 = a21 * a33 - a31 * a23;
+        double c3 = a21 * a32 - a31 * a22;
+        double c2 = a20 * a33 - a30 * a23;
+        double c1 = a20 * a32 - a30 * a22;
+        double c0 = a20 * a31 - a30 * a21;
         double det = s0 * c5 - s1 * c4 + s2 * c3 + s3 * c2 - s4 * c1 + s5 * c0;
-        boolean inRange = r0 >= LOW & r0 <= HIGH & r1 >= LOW & r1 <= HIGH
-                & r2 >= LOW & r2 <= HIGH & r3 >= LOW & r3 <= HIGH;
-        // NaN anywhere fails the comparison and takes the slow path.
-        if (!(Math.abs(det) > minRatio * ((r0 * r1) * (r2 * r3))) | !inRange) {
+        double bound = (Math.abs(a00) + Math.abs(a01) + Math.abs(a02) + Math.abs(a03) + FLOOR)
+                * (Math.abs(a10) + Math.abs(a11) + Math.abs(a12) + Math.abs(a13) + FLOOR)
+                * ((Math.abs(a20) + Math.abs(a21) + Math.abs(a22) + Math.abs(a23) + FLOOR)
+                * (Math.abs(a30) + Math.abs(a31) + Math.abs(a32) + Math.abs(a33) + FLOOR));
+        double absDet = Math.abs(det);
+        // NaN anywhere fails a comparison and takes the slow path.
+        if (!(absDet > minRatio * bound) | !(bound <= MAX_BOUND) | !(absDet <= MAX_DET)) {
             return false;
         }
         double inv = 1.0 / det;
@@ -443,6 +492,7 @@ public final class FlatMatrix4 {
         if (!cofactorInverse(b, inverse, 0.0)) {
             throw new SingularMatrixException("FlatMatrix4." + operation + ": the matrix is singular (its determinant is 0)");
         }
+        refine(b, inverse);
         double condition = infinityNorm(b) * infinityNorm(inverse);
         if (!(condition * SINGULARITY_TOLERANCE <= 1)) {
             throw new SingularMatrixException("FlatMatrix4." + operation + ": the matrix is singular to working precision"
@@ -465,6 +515,10 @@ public final class FlatMatrix4 {
 
     /** The slow path of {@link #invertAffine}: the general one, with the bottom row set exactly. */
     private static double[] invertAffineEquilibrated(double[] m, double[] dest) {
+        if (m[12] != 0 || m[13] != 0 || m[14] != 0 || m[15] != 1) {
+            throw new IllegalArgumentException("FlatMatrix4.invertAffine: the bottom row must be (0, 0, 0, 1), but is ("
+                    + m[12] + ", " + m[13] + ", " + m[14] + ", " + m[15] + ")");
+        }
         double[] result = new double[16];
         invertEquilibrated(m, result, "invertAffine");
         result[12] = 0;
@@ -473,6 +527,36 @@ public final class FlatMatrix4 {
         result[15] = 1;
         System.arraycopy(result, 0, dest, 0, 16);
         return dest;
+    }
+
+    /**
+     * Newton's iteration for the inverse, {@code X ← X + X·(I − B·X)}: each step squares the
+     * relative error of {@code X} until rounding in the residual {@code I − B·X} stops it,
+     * at about {@code ε·κ(B)}. At most four steps; it stops once a correction no longer
+     * shrinks.
+     */
+    private static void refine(double[] b, double[] x) {
+        double[] residual = new double[16];
+        double[] correction = new double[16];
+        double previous = Double.POSITIVE_INFINITY;
+        for (int step = 0; step < 4; step++) {
+            multiply(b, x, residual);
+            for (int i = 0; i < 16; i++) {
+                residual[i] = (i % 5 == 0 ? 1 : 0) - residual[i];
+            }
+            multiply(x, residual, correction);
+            double size = 0;
+            for (int i = 0; i < 16; i++) {
+                size = Math.max(size, Math.abs(correction[i]));
+            }
+            if (!(size < previous)) {
+                return; // rounding noise: the last step no longer helped
+            }
+            for (int i = 0; i < 16; i++) {
+                x[i] += correction[i];
+            }
+            previous = size;
+        }
     }
 
     /** The largest row 1-norm, {@code ‖m‖∞ = max_i Σ_j |m_ij|}. */

@@ -209,12 +209,15 @@ public final class Matrix4 {
     }
 
     /**
-     * The product {@code this · other}: applied to a vector, {@code other} acts first.
+     * The product {@code this · other}: applied to a vector, {@code other} acts first. Two
+     * affine matrices take {@link FlatMatrix4#multiplyAffine}, others
+     * {@link FlatMatrix4#multiply}.
      *
      * @throws ArithmeticException if an entry of the product overflows
      */
     public Matrix4 multiply(Matrix4 other) {
-        double[] r = FlatMatrix4.multiply(m, other.m, new double[16]);
+        double[] r = affine && other.affine ? FlatMatrix4.multiplyAffine(m, other.m, new double[16])
+                : FlatMatrix4.multiply(m, other.m, new double[16]);
         for (int i = 0; i < 16; i++) {
             if (!Checks.finite(r[i])) {
                 throw new ArithmeticException("Matrix4.multiply overflowed at entry (" + i / 4 + ", " + i % 4 + ")");

@@ -210,4 +210,22 @@ class BadInputTest {
         assertRefused(IllegalArgumentException.class, "affine",
                 () -> Transform.of(Matrix4.of(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0)));
     }
+
+    @Test
+    @DisplayName("the flat TRS and affine kernels refuse what they cannot compute")
+    void flatKernelBadInput() {
+        double[] dest = new double[16];
+        assertRefused(IllegalArgumentException.class, "bottom rows",
+                () -> FlatMatrix4.multiplyAffine(Matrix4.of(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0).toArray(),
+                        Matrix4.identity().toArray(), dest));
+        assertRefused(IllegalArgumentException.class, "zero component",
+                () -> FlatMatrix4.translationRotationScaleInverse(0, 0, 0, 1, 0, 0, 0, 1, 0, 1, dest));
+        assertRefused(IllegalArgumentException.class, "non-zero",
+                () -> FlatMatrix4.translationRotationScale(0, 0, 0, 0, 0, 0, 0, 1, 1, 1, dest));
+        assertRefused(IllegalArgumentException.class, "finite",
+                () -> FlatMatrix4.translationRotationScale(Double.NaN, 0, 0, 1, 0, 0, 0, 1, 1, 1, dest));
+        assertRefused(ArithmeticException.class, "too close to zero",
+                () -> FlatMatrix4.translationRotationScaleInverse(0, 0, 0, 1, 0, 0, 0, 1e-310, 1, 1, dest));
+        assertArrayEquals(new double[16], dest, "dest must be untouched on failure");
+    }
 }

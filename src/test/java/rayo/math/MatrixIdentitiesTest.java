@@ -46,7 +46,10 @@ class MatrixIdentitiesTest {
             worst = Math.max(worst, maxDifference(a.multiply(inv), Matrix4.identity()) / scale);
             worst = Math.max(worst, maxDifference(inv.multiply(a), Matrix4.identity()) / scale);
         }
-        double tolerance = 1e-14;
+        // A backward-stable method (LU with pivoting) leaves a scaled residual of a few ε; a
+        // cofactor inverse is not backward stable and leaves more, up to about ε/ratio with
+        // ratio = |det|/∏‖row‖₁ ≥ 1e-5 on its fast path. Observed worst here: about 3e-14.
+        double tolerance = 1e-13;
         double w = worst;
         assertTrue(w <= tolerance, () -> "worst scaled residual " + w + " > " + tolerance);
     }
@@ -257,5 +260,45 @@ class MatrixIdentitiesTest {
         double[] z = a.toArray();
         FlatMatrix4.transpose(z, z);
         assertEquals(a.transpose(), Matrix4.of(z));
+    }
+
+    @Test
+    @DisplayName("the affine product equals the general product on affine matrices")
+    void affineMultiplyMatchesGeneralMultiply() {
+        RandomInputs in = new RandomInputs(40);
+        for (int i = 0; i < 10_000; i++) {
+            double[] a = in.trs().matrix().toArray();
+            double[] b = in.trs().matrix().toArray();
+            double[] general = FlatMatrix4.multiply(a, b, new double[16]);
+            double[] affine = FlatMatrix4.multiplyAffine(a, b, new double[16]);
+            for (int k = 0; k < 16; k++) {
+                // The same products in the same order, minus the terms that multiply zeros.
+                assertEquals(general[k], affine[k], 1e-15 * (1 + Math.abs(general[k])));
+            }
+            assertEquals(Matrix4.of(general), Matrix4.of(a).multiply(Matrix4.of(b)));
+        }
+        double[] a = in.trs().matrix().toArray();
+        FlatMatrix4.multiplyAffine(a, a, a);
+        assertTrue(Matrix4.of(a).isAffine());
+    }
+
+    @Test
+    @DisplayName("the TRS kernels give T·R·S and its analytic inverse S⁻¹·Rᵀ·T⁻¹")
+    void trsKernels() {
+        RandomInputs in = new RandomInputs(41);
+        for (int i = 0; i < 10_000; i++) {
+            Vector3 t = in.vector(10);
+            Quaternion q = in.rotation();
+            Vector3 s = in.scale();
+            double[] m = FlatMatrix4.translationRotationScale(t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z(),
+                    s.x(), s.y(), s.z(), new double[16]);
+            Matrix4 expected = Matrix4.translation(t).multiply(q.toMatrix()).multiply(Matrix4.scale(s));
+            assertTrue(Matrix4.of(m).approximatelyEquals(expected, 1e-13));
+            double[] inv = FlatMatrix4.translationRotationScaleInverse(t.x(), t.y(), t.z(), q.w(), q.x(), q.y(), q.z(),
+                    s.x(), s.y(), s.z(), new double[16]);
+            Matrix4 expectedInverse = Matrix4.scale(1 / s.x(), 1 / s.y(), 1 / s.z()).multiply(q.toMatrix().transpose())
+                    .multiply(Matrix4.translation(t.negate()));
+            assertTrue(Matrix4.of(inv).approximatelyEquals(expectedInverse, 1e-12 * maxAbs(expectedInverse)));
+        }
     }
 }
