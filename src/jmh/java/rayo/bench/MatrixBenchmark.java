@@ -183,6 +183,8 @@ public class MatrixBenchmark {
             trsVmA[k].transform(pVm[k], pv);
             BenchData.check("joml transformPosition", new double[] {p.x(), p.y(), p.z()}, new double[] {pj.x, pj.y, pj.z});
             BenchData.check("vecmath transform", new double[] {p.x(), p.y(), p.z()}, new double[] {pv.x, pv.y, pv.z});
+            double[] pf = FlatMatrix4.transformPoint(trsFlatA[k], pRayo[k].x(), pRayo[k].y(), pRayo[k].z(), new double[3], 0);
+            BenchData.check("flat transformPoint", new double[] {p.x(), p.y(), p.z()}, pf);
 
             expected = Transform.trs(tRayo[k], qRayo[k], sRayo[k]).inverse().toArray();
             BenchData.check("flat translationRotationScaleInverse", expected,
@@ -365,6 +367,15 @@ public class MatrixBenchmark {
         int k = next();
         Vector3 r = trsRayoA[k].transformPoint(pRayo[k]);
         return r.x() + r.y() + r.z();
+    }
+
+    /** The flat kernel: the matrix read straight from its array, the point from a Vector3. */
+    @Benchmark
+    public double transformPoint_rayoFlat() {
+        int k = next();
+        Vector3 p = pRayo[k];
+        double[] r = FlatMatrix4.transformPoint(trsFlatA[k], p.x(), p.y(), p.z(), flatDest, 0);
+        return r[0] + r[1] + r[2];
     }
 
     /** transformPosition: affine, w = 1, no division (the matrices are TRS). */

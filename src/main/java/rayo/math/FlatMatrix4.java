@@ -306,19 +306,23 @@ public final class FlatMatrix4 {
      * The TRS matrix {@code dest = T·R·S}: scale by {@code (sx, sy, sz)}, rotate by the
      * quaternion {@code (qw, qx, qy, qz)}, translate by {@code (tx, ty, tz)}. With
      * {@code r} the rotation matrix, entry by entry {@code m_ij = r_ij·s_j} and the last
-     * column is {@code t}. Any non-zero quaternion is accepted; its direction is used.
+     * column is {@code t}. The quaternion must be a unit quaternion (|q|² within 1e-12 of
+     * 1, as {@link Quaternion#normalize()} gives), so that the rotation needs no division:
+     * {@link Transform#trs} normalises for you.
      *
      * @return {@code dest}
-     * @throws IllegalArgumentException if the quaternion is zero or an input is not finite
+     * @throws IllegalArgumentException if the quaternion is not a unit quaternion or an
+     *     input is not finite
      */
     public static double[] translationRotationScale(double tx, double ty, double tz,
                                                     double qw, double qx, double qy, double qz,
                                                     double sx, double sy, double sz, double[] dest) {
         checkLength(dest, "dest");
-        double k = rotationFactor(qw, qx, qy, qz);
-        double xx = qx * qx * k, yy = qy * qy * k, zz = qz * qz * k;
-        double xy = qx * qy * k, xz = qx * qz * k, yz = qy * qz * k;
-        double wx = qw * qx * k, wy = qw * qy * k, wz = qw * qz * k;
+        requireUnit(qw, qx, qy, qz);
+        double x2 = qx + qx, y2 = qy + qy, z2 = qz + qz;
+        double xx = qx * x2, yy = qy * y2, zz = qz * z2;
+        double xy = qx * y2, xz = qx * z2, yz = qy * z2;
+        double wx = qw * x2, wy = qw * y2, wz = qw * z2;
         double m00 = (1 - (yy + zz)) * sx, m01 = (xy - wz) * sy, m02 = (xz + wy) * sz;
         double m10 = (xy + wz) * sx, m11 = (1 - (xx + zz)) * sy, m12 = (yz - wx) * sz;
         double m20 = (xz - wy) * sx, m21 = (yz + wx) * sy, m22 = (1 - (xx + yy)) * sz;
@@ -336,11 +340,11 @@ public final class FlatMatrix4 {
      * The analytic inverse of a TRS matrix, {@code dest = (T·R·S)⁻¹ = S⁻¹·Rᵀ·T⁻¹}, with no
      * general inverse: the inverse of a rotation is its transpose, so entry by entry
      * {@code inv_ij = r_ji / s_i}, and the last column is {@code −(S⁻¹·Rᵀ)·t}. The same
-     * arguments as {@link #translationRotationScale}.
+     * arguments as {@link #translationRotationScale}, the quaternion a unit one.
      *
      * @return {@code dest}
-     * @throws IllegalArgumentException if a scale component is zero, the quaternion is zero
-     *     or an input is not finite
+     * @throws IllegalArgumentException if a scale component is zero, the quaternion is not a
+     *     unit quaternion or an input is not finite
      * @throws ArithmeticException if the inverse overflows (a scale too close to zero)
      */
     public static double[] translationRotationScaleInverse(double tx, double ty, double tz,
@@ -351,10 +355,11 @@ public final class FlatMatrix4 {
             throw new IllegalArgumentException("FlatMatrix4.translationRotationScaleInverse: scale (" + sx + ", " + sy
                     + ", " + sz + ") has a zero component, which flattens space and has no inverse");
         }
-        double k = rotationFactor(qw, qx, qy, qz);
-        double xx = qx * qx * k, yy = qy * qy * k, zz = qz * qz * k;
-        double xy = qx * qy * k, xz = qx * qz * k, yz = qy * qz * k;
-        double wx = qw * qx * k, wy = qw * qy * k, wz = qw * qz * k;
+        requireUnit(qw, qx, qy, qz);
+        double x2 = qx + qx, y2 = qy + qy, z2 = qz + qz;
+        double xx = qx * x2, yy = qy * y2, zz = qz * z2;
+        double xy = qx * y2, xz = qx * z2, yz = qy * z2;
+        double wx = qw * x2, wy = qw * y2, wz = qw * z2;
         double ix = 1 / sx, iy = 1 / sy, iz = 1 / sz;
         // Row i of S⁻¹·Rᵀ is column i of R divided by s_i.
         double i00 = (1 - (yy + zz)) * ix, i01 = (xy + wz) * ix, i02 = (xz - wy) * ix;
@@ -377,18 +382,38 @@ public final class FlatMatrix4 {
         return dest;
     }
 
-    /**
-     * {@code 2/|q|²}, the factor that makes the rotation-matrix formula exact for a
-     * quaternion of any length; a quaternion whose square norm would over- or underflow is
-     * handled by its caller's rescaling in {@link Quaternion}, so here it is refused.
-     */
-    private static double rotationFactor(double qw, double qx, double qy, double qz) {
+    /** Refuses a quaternion that is not unit length (which also catches NaN and ±∞). */
+    private static void requireUnit(double qw, double qx, double qy, double qz) {
         double n2 = qw * qw + qx * qx + qy * qy + qz * qz;
-        if (!(n2 >= 0x1p-1000 && n2 <= 0x1p1000)) {
-            throw new IllegalArgumentException("FlatMatrix4: the rotation quaternion (" + qw + ", " + qx + ", " + qy
-                    + ", " + qz + ") must be non-zero and finite, with |q|² between 2^-1000 and 2^1000");
+        if (!(Math.abs(n2 - 1) <= 1e-12)) {
+            throw new IllegalArgumentException("FlatMatrix4: the rotation (" + qw + ", " + qx + ", " + qy + ", " + qz
+                    + ") must be a unit quaternion, but |q|² = " + n2);
         }
-        return 2.0 / n2;
+    }
+
+    /**
+     * Transforms the point {@code (x, y, z)} by the affine part of {@code m}:
+     * {@code dest = A·p + t}, written to {@code dest[offset .. offset + 2]}. The bottom row is
+     * ignored, as for every affine matrix; a projective matrix needs
+     * {@link Matrix4#transformPoint}, which divides by w. For loops over many points kept in
+     * flat arrays.
+     *
+     * @return {@code dest}
+     * @throws ArithmeticException if the result overflows
+     */
+    public static double[] transformPoint(double[] m, double x, double y, double z, double[] dest, int offset) {
+        checkLength(m, "m");
+        double rx = m[0] * x + m[1] * y + m[2] * z + m[3];
+        double ry = m[4] * x + m[5] * y + m[6] * z + m[7];
+        double rz = m[8] * x + m[9] * y + m[10] * z + m[11];
+        if (!Checks.finite(rx, ry, rz)) {
+            throw new ArithmeticException("FlatMatrix4.transformPoint: the result is not finite (overflow, or a NaN"
+                    + " or infinite input)");
+        }
+        dest[offset] = rx;
+        dest[offset + 1] = ry;
+        dest[offset + 2] = rz;
+        return dest;
     }
 
     /**

@@ -272,21 +272,15 @@ public final class Quaternion {
      * [2(xy + wz)       1 − 2(x² + z²)  2(yz − wx)    ]
      * [2(xz − wy)       2(yz + wx)      1 − 2(x² + y²)]
      * </pre>
-     * A non-unit quaternion uses {@code 2/|q|²} in place of 2, so it gives the same
-     * rotation as its normalised form.
+     * A non-unit quaternion is normalised first, so it gives the same rotation as its
+     * normalised form.
      *
      * @throws ArithmeticException if this is the zero quaternion
      */
     public Matrix4 toMatrix() {
-        Quaternion q = inRotationRange() ? this : normalize();
+        Quaternion q = normalize();
         return Matrix4.trusted(FlatMatrix4.translationRotationScale(0, 0, 0, q.w, q.x, q.y, q.z, 1, 1, 1,
                 new double[16]));
-    }
-
-    /** Whether {@code |q|²} is far enough from 0 and ∞ to be used in the formulas unscaled. */
-    boolean inRotationRange() {
-        double n2 = normSquared();
-        return n2 >= 0x1p-1000 && n2 <= 0x1p1000;
     }
 
     /**

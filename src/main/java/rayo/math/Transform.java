@@ -54,7 +54,7 @@ public final class Transform {
      *     close to zero that the inverse overflows
      */
     public static Transform trs(Vector3 translation, Quaternion rotation, Vector3 scale) {
-        Quaternion q = rotation.inRotationRange() ? rotation : rotation.normalize();
+        Quaternion q = rotation.normalize();
         double[] m = FlatMatrix4.translationRotationScale(translation.x(), translation.y(), translation.z(),
                 q.w(), q.x(), q.y(), q.z(), scale.x(), scale.y(), scale.z(), new double[16]);
         double[] inv = FlatMatrix4.translationRotationScaleInverse(translation.x(), translation.y(), translation.z(),

@@ -220,12 +220,16 @@ class BadInputTest {
                         Matrix4.identity().toArray(), dest));
         assertRefused(IllegalArgumentException.class, "zero component",
                 () -> FlatMatrix4.translationRotationScaleInverse(0, 0, 0, 1, 0, 0, 0, 1, 0, 1, dest));
-        assertRefused(IllegalArgumentException.class, "non-zero",
+        assertRefused(IllegalArgumentException.class, "unit quaternion",
                 () -> FlatMatrix4.translationRotationScale(0, 0, 0, 0, 0, 0, 0, 1, 1, 1, dest));
+        assertRefused(IllegalArgumentException.class, "unit quaternion",
+                () -> FlatMatrix4.translationRotationScaleInverse(0, 0, 0, 2, 0, 0, 0, 1, 1, 1, dest));
         assertRefused(IllegalArgumentException.class, "finite",
                 () -> FlatMatrix4.translationRotationScale(Double.NaN, 0, 0, 1, 0, 0, 0, 1, 1, 1, dest));
         assertRefused(ArithmeticException.class, "too close to zero",
                 () -> FlatMatrix4.translationRotationScaleInverse(0, 0, 0, 1, 0, 0, 0, 1e-310, 1, 1, dest));
+        assertRefused(ArithmeticException.class, "not finite",
+                () -> FlatMatrix4.transformPoint(Matrix4.scale(1e300).toArray(), 1e300, 0, 0, dest, 0));
         assertArrayEquals(new double[16], dest, "dest must be untouched on failure");
     }
 }

@@ -301,4 +301,17 @@ class MatrixIdentitiesTest {
             assertTrue(Matrix4.of(inv).approximatelyEquals(expectedInverse, 1e-12 * maxAbs(expectedInverse)));
         }
     }
+
+    @Test
+    @DisplayName("the flat point transform agrees with Matrix4.transformPoint and writes at its offset")
+    void flatTransformPoint() {
+        RandomInputs in = new RandomInputs(42);
+        double[] out = new double[5];
+        for (int i = 0; i < 1_000; i++) {
+            Matrix4 m = in.trs().matrix();
+            Vector3 p = in.vector(10);
+            FlatMatrix4.transformPoint(m.toArray(), p.x(), p.y(), p.z(), out, 2);
+            assertEquals(m.transformPoint(p), new Vector3(out[2], out[3], out[4]));
+        }
+    }
 }

@@ -26,7 +26,8 @@ class RotationTest {
             double tolerance = 1e-14 * 10;
             assertTrue(q.rotate(v).approximatelyEquals(byMatrix, tolerance));
             assertTrue(scaled.rotate(v).approximatelyEquals(byMatrix, tolerance));
-            assertTrue(scaled.toMatrix().approximatelyEquals(q.toMatrix(), 1e-15));
+            // Both are normalised first; two normalisations differ by an ulp or two per component.
+            assertTrue(scaled.toMatrix().approximatelyEquals(q.toMatrix(), 4e-15));
             assertTrue(new Vector3(sandwich.x(), sandwich.y(), sandwich.z()).approximatelyEquals(byMatrix, tolerance));
             assertEquals(0, sandwich.w(), tolerance);
         }

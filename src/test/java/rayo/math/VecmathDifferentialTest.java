@@ -132,8 +132,8 @@ class VecmathDifferentialTest {
      * The mix includes matrices with <em>several</em> small singular values,
      * {@code Q·diag(1, δ, δ, δ)·Qᵀ} with δ down to 1e-5: a cofactor inverse built on plain
      * 2×2 determinants loses accuracy like {@code u·κ²} on those (1e-9 instead of 1e-13 at
-     * κ∞ ≈ 1.6e4); rayo's fused multiply-add sub-determinants must keep them within the same
-     * {@code u·κ} tolerance as every other matrix.
+     * κ∞ ≈ 1.6e4); rayo sends them to its equilibrated path, whose Newton refinement must
+     * keep them within the same {@code u·κ} tolerance as every other matrix.
      *
      * <p>rayo refuses a matrix as singular to working precision only when the condition
      * number of its equilibrated form exceeds 1e12 (see {@link FlatMatrix4#invert}); every
