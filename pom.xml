@@ -105,9 +105,10 @@
     <!--
       Benchmarks: mvn -Pjmh package -DskipTests && java -jar target/benchmarks.jar
       The profile compiles src/jmh/java beside the main sources (on the class path, so the
-      module descriptor is left out), puts JMH, vecmath and JOML on the compile path, and
-      shades everything into the runnable target/benchmarks.jar. Without -Pjmh none of this
-      runs and the library jar stays free of dependencies.
+      module descriptor is left out) in its own directory target/jmh-build, puts JMH, vecmath
+      and JOML on the compile path, and shades everything into the runnable
+      target/benchmarks.jar. Without -Pjmh none of this runs and the library jar stays free
+      of dependencies and of benchmark classes.
     -->
     <profile>
       <id>jmh</id>
@@ -131,6 +132,8 @@
         </dependency>
       </dependencies>
       <build>
+        <!-- Its own build directory, so benchmark classes never mix with the library's. -->
+        <directory>${project.basedir}/target/jmh-build</directory>
         <plugins>
           <plugin>
             <groupId>org.codehaus.mojo</groupId>
@@ -183,7 +186,7 @@
                   <goal>shade</goal>
                 </goals>
                 <configuration>
-                  <finalName>benchmarks</finalName>
+                  <outputFile>${project.basedir}/target/benchmarks.jar</outputFile>
                   <createDependencyReducedPom>false</createDependencyReducedPom>
                   <transformers>
                     <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
