@@ -319,33 +319,30 @@ public final class FlatMatrix4 {
                                                     double sx, double sy, double sz, double[] dest) {
         checkLength(dest, "dest");
         requireUnit(qw, qx, qy, qz);
-        double x2 = qx + qx, y2 = qy + qy, z2 = qz + qz;
-        double xx = qx * x2, yy = qy * y2, zz = qz * z2;
-        double xy = qx * y2, xz = qx * z2, yz = qy * z2;
-        double wx = qw * x2, wy = qw * y2, wz = qw * z2;
-        double m00 = (1 - (yy + zz)) * sx, m01 = (xy - wz) * sy, m02 = (xz + wy) * sz;
-        double m10 = (xy + wz) * sx, m11 = (1 - (xx + zz)) * sy, m12 = (yz - wx) * sz;
-        double m20 = (xz - wy) * sx, m21 = (yz + wx) * sy, m22 = (1 - (xx + yy)) * sz;
-        if (!Checks.finite(tx, ty, tz) || !Checks.finite(m00 + m01 + m02, m10 + m11 + m12, m20 + m21 + m22)) {
+        if (!Checks.finite(tx, ty, tz) || !Checks.finite(sx, sy, sz)) {
             throw new IllegalArgumentException("FlatMatrix4.translationRotationScale: every input must be finite");
         }
-        dest[0] = m00; dest[1] = m01; dest[2] = m02; dest[3] = tx;
-        dest[4] = m10; dest[5] = m11; dest[6] = m12; dest[7] = ty;
-        dest[8] = m20; dest[9] = m21; dest[10] = m22; dest[11] = tz;
+        writeRotationTimesScale(qw, qx, qy, qz, sx, sy, sz, dest);
+        dest[3] = tx;
+        dest[7] = ty;
+        dest[11] = tz;
         dest[12] = 0; dest[13] = 0; dest[14] = 0; dest[15] = 1;
         return dest;
     }
 
     /**
      * The analytic inverse of a TRS matrix, {@code dest = (T·R·S)⁻¹ = S⁻¹·Rᵀ·T⁻¹}, with no
-     * general inverse: the inverse of a rotation is its transpose, so entry by entry
-     * {@code inv_ij = r_ji / s_i}, and the last column is {@code −(S⁻¹·Rᵀ)·t}. The same
-     * arguments as {@link #translationRotationScale}, the quaternion a unit one.
+     * general inverse: the inverse of a rotation is its transpose, so the 3×3 block is
+     * {@code S⁻¹·Rᵀ = (R·S⁻¹)ᵀ}, entry by entry {@code inv_ij = r_ji / s_i}, and the last
+     * column is {@code −(S⁻¹·Rᵀ)·t}. The same arguments as {@link #translationRotationScale},
+     * the quaternion a unit one.
      *
      * @return {@code dest}
      * @throws IllegalArgumentException if a scale component is zero, the quaternion is not a
      *     unit quaternion or an input is not finite
-     * @throws ArithmeticException if the inverse overflows (a scale too close to zero)
+     * @throws ArithmeticException if the inverse could overflow: a scale so close to zero
+     *     that {@code 1/s_i}, or its bound {@code |1/s_i|·‖t‖₁} on the translation, exceeds
+     *     {@code Double.MAX_VALUE}
      */
     public static double[] translationRotationScaleInverse(double tx, double ty, double tz,
                                                            double qw, double qx, double qy, double qz,
@@ -356,30 +353,48 @@ public final class FlatMatrix4 {
                     + ", " + sz + ") has a zero component, which flattens space and has no inverse");
         }
         requireUnit(qw, qx, qy, qz);
+        if (!Checks.finite(tx, ty, tz) || !Checks.finite(sx, sy, sz)) {
+            throw new IllegalArgumentException("FlatMatrix4.translationRotationScaleInverse: every input must be finite");
+        }
+        double ix = 1 / sx, iy = 1 / sy, iz = 1 / sz;
+        // |r_ji| <= 1, so |u_i| <= |1/s_i|·‖t‖₁: checked before dest is touched.
+        double t1 = Math.abs(tx) + Math.abs(ty) + Math.abs(tz);
+        if (!Checks.finite(ix * t1, iy * t1, iz * t1) || !Checks.finite(ix, iy, iz)) {
+            throw new ArithmeticException("FlatMatrix4.translationRotationScaleInverse overflowed: scale (" + sx + ", "
+                    + sy + ", " + sz + ") is too close to zero to invert");
+        }
+        writeRotationTimesScale(qw, qx, qy, qz, ix, iy, iz, dest);
+        // Transpose R·S⁻¹ in place into S⁻¹·Rᵀ.
+        double d1 = dest[1], d2 = dest[2], d6 = dest[6];
+        dest[1] = dest[4]; dest[4] = d1;
+        dest[2] = dest[8]; dest[8] = d2;
+        dest[6] = dest[9]; dest[9] = d6;
+        dest[3] = -(dest[0] * tx + dest[1] * ty + dest[2] * tz);
+        dest[7] = -(dest[4] * tx + dest[5] * ty + dest[6] * tz);
+        dest[11] = -(dest[8] * tx + dest[9] * ty + dest[10] * tz);
+        dest[12] = 0; dest[13] = 0; dest[14] = 0; dest[15] = 1;
+        return dest;
+    }
+
+    /**
+     * Writes {@code R·diag(kx, ky, kz)} into the upper-left 3×3 block of {@code dest}, with
+     * {@code R} the rotation matrix of the unit quaternion {@code q}:
+     * <pre>
+     * [1 − 2(y² + z²)   2(xy − wz)      2(xz + wy)    ]
+     * [2(xy + wz)       1 − 2(x² + z²)  2(yz − wx)    ]
+     * [2(xz − wy)       2(yz + wx)      1 − 2(x² + y²)]
+     * </pre>
+     * so column j is scaled by {@code k_j}. The one place the rotation formula is written.
+     */
+    private static void writeRotationTimesScale(double qw, double qx, double qy, double qz,
+                                                double kx, double ky, double kz, double[] dest) {
         double x2 = qx + qx, y2 = qy + qy, z2 = qz + qz;
         double xx = qx * x2, yy = qy * y2, zz = qz * z2;
         double xy = qx * y2, xz = qx * z2, yz = qy * z2;
         double wx = qw * x2, wy = qw * y2, wz = qw * z2;
-        double ix = 1 / sx, iy = 1 / sy, iz = 1 / sz;
-        // Row i of S⁻¹·Rᵀ is column i of R divided by s_i.
-        double i00 = (1 - (yy + zz)) * ix, i01 = (xy + wz) * ix, i02 = (xz - wy) * ix;
-        double i10 = (xy - wz) * iy, i11 = (1 - (xx + zz)) * iy, i12 = (yz + wx) * iy;
-        double i20 = (xz + wy) * iz, i21 = (yz - wx) * iz, i22 = (1 - (xx + yy)) * iz;
-        double u0 = -(i00 * tx + i01 * ty + i02 * tz);
-        double u1 = -(i10 * tx + i11 * ty + i12 * tz);
-        double u2 = -(i20 * tx + i21 * ty + i22 * tz);
-        if (!Checks.finite(u0, u1, u2) || !Checks.finite(ix, iy, iz)) {
-            if (!Checks.finite(tx, ty, tz) || !Checks.finite(sx, sy, sz)) {
-                throw new IllegalArgumentException("FlatMatrix4.translationRotationScaleInverse: every input must be finite");
-            }
-            throw new ArithmeticException("FlatMatrix4.translationRotationScaleInverse overflowed: scale (" + sx + ", "
-                    + sy + ", " + sz + ") is too close to zero to invert");
-        }
-        dest[0] = i00; dest[1] = i01; dest[2] = i02; dest[3] = u0;
-        dest[4] = i10; dest[5] = i11; dest[6] = i12; dest[7] = u1;
-        dest[8] = i20; dest[9] = i21; dest[10] = i22; dest[11] = u2;
-        dest[12] = 0; dest[13] = 0; dest[14] = 0; dest[15] = 1;
-        return dest;
+        dest[0] = (1 - (yy + zz)) * kx; dest[1] = (xy - wz) * ky; dest[2] = (xz + wy) * kz;
+        dest[4] = (xy + wz) * kx; dest[5] = (1 - (xx + zz)) * ky; dest[6] = (yz - wx) * kz;
+        dest[8] = (xz - wy) * kx; dest[9] = (yz + wx) * ky; dest[10] = (1 - (xx + yy)) * kz;
     }
 
     /** Refuses a quaternion that is not unit length (which also catches NaN and ±∞). */
