@@ -6,11 +6,12 @@
  * {@link rayo.math.Vector3}, {@link rayo.math.Vector4}, {@link rayo.math.Quaternion},
  * {@link rayo.math.EulerAngles}, {@link rayo.math.Matrix4} and {@link rayo.math.Transform}
  * are immutable: every operation returns a new value, so a vector or matrix shared between
- * two owners can never be changed behind either's back. At a call site that uses the result
- * right away the JIT's escape analysis removes the allocation (the benchmarks in
- * {@code docs/benchmarks.md} measure it). Where a result must outlive the call, as with a
- * 4×4 inverse stored in an array, {@link rayo.math.FlatMatrix4} offers the same kernels
- * on caller-owned {@code double[16]} arrays, writing only the array named {@code dest}.
+ * two owners can never be changed behind either's back. For vectors and quaternions used
+ * right away, the JIT's escape analysis removes the allocation (the benchmarks in
+ * {@code docs/benchmarks.md} measure 0 bytes per operation). A matrix result is a
+ * {@code double[16]} that the JIT does not remove (the kernels are too large to inline), so
+ * hot loops use {@link rayo.math.FlatMatrix4}: the same kernels on caller-owned
+ * {@code double[16]} arrays, writing only the array named {@code dest}.
  *
  * <h2>Finite by construction</h2>
  * Every value type refuses NaN and infinite components when it is built, with an
