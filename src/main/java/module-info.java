@@ -7,4 +7,5 @@
  */
 module rayo {
     exports rayo.math;
+    exports rayo.geometry;
 }

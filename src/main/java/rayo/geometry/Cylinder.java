@@ -1,0 +1,152 @@
+package rayo.geometry;
+
+import rayo.math.Transform;
+import rayo.math.Vector3;
+
+/**
+ * The cylinder of radius {@code r} about the local Z axis, {@code x² + y² − r² = 0}, cut to
+ * {@code −h/2 ≤ z ≤ h/2}; open (the tube alone) or closed by two end caps, discs of radius
+ * {@code r} at {@code z = ±h/2}.
+ *
+ * <p>Tube: substituting the ray gives the lecture's {@code (o_x + t·d_x)² + (o_y + t·d_y)² = r²},
+ * a quadratic {@code A·t² + B·t + C = 0} in {@code A = d_x² + d_y²},
+ * {@code B = 2(o_x·d_x + o_y·d_y)}, {@code C = o_x² + o_y² − r²}, solved in the same stable
+ * form as {@link Sphere}'s; a root counts when its {@code z} lies within the height. A ray
+ * parallel to the axis ({@code A = 0}) never meets the tube. Caps: {@code t = (±h/2 − o_z)/d_z}
+ * with {@code x² + y² ≤ r²}. The nearest candidate in {@code (0, t_max]} wins, so a ray that
+ * starts inside a closed cylinder hits where it leaves, and one inside an open tube leaves
+ * through the wall or not at all (out of an open end).
+ *
+ * <p>Normal: {@code (x, y, 0)/r} on the tube (outward), {@code ±Z} on the caps (outward).
+ * UV: cylindrical on the tube, {@code u = φ/2π} with {@code φ = atan2(y, x) ∈ [0, 2π)} and
+ * {@code v = (z + h/2)/h}, tangent {@code (−y, x, 0)/r}; planar on a cap as on a {@link Disc},
+ * tangent {@code +X}.
+ */
+public final class Cylinder extends Primitive {
+
+    private final double radius;
+    private final double height;
+    private final boolean capped;
+    private final double radiusSquared;
+    private final double halfHeight;
+
+    /** A closed cylinder (with both caps), without transform. */
+    public Cylinder(double radius, double height) {
+        this(radius, height, true, Transform.identity());
+    }
+
+    /**
+     * A cylinder placed by {@code transform}, with end caps when {@code capped}.
+     *
+     * @throws IllegalArgumentException if the radius or height is not positive and finite
+     */
+    public Cylinder(double radius, double height, boolean capped, Transform transform) {
+        super(transform);
+        this.radius = Shapes.requirePositive("Cylinder radius", radius);
+        this.height = Shapes.requirePositive("Cylinder height", height);
+        this.capped = capped;
+        this.radiusSquared = radius * radius;
+        this.halfHeight = height / 2;
+    }
+
+    /** The radius {@code r}. */
+    public double getRadius() {
+        return radius;
+    }
+
+    /** The height {@code h}: the cylinder spans {@code −h/2 ≤ z ≤ h/2}. */
+    public double getHeight() {
+        return height;
+    }
+
+    /** Whether the ends are closed by caps. */
+    public boolean isCapped() {
+        return capped;
+    }
+
+    @Override
+    protected double localHitDistance(double ox, double oy, double oz, double dx, double dy, double dz,
+            double maxDistance) {
+        double best = Double.POSITIVE_INFINITY;
+        double a = dx * dx + dy * dy;
+        if (a > 0) {
+            double halfB = ox * dx + oy * dy;
+            double k = halfB / a;
+            double fx = ox - k * dx, fy = oy - k * dy;
+            double delta = radiusSquared - (fx * fx + fy * fy);
+            if (delta >= 0) {
+                double q = -(halfB + Math.copySign(Math.sqrt(a * delta), halfB));
+                if (q != 0) {
+                    double c = ox * ox + oy * oy - radiusSquared;
+                    double t0 = c / q;
+                    double t1 = q / a;
+                    best = tubeCandidate(t0, oz, dz, maxDistance, best);
+                    best = tubeCandidate(t1, oz, dz, maxDistance, best);
+                }
+            }
+        }
+        if (capped && dz != 0) {
+            best = capCandidate((halfHeight - oz) / dz, ox, oy, dx, dy, maxDistance, best);
+            best = capCandidate((-halfHeight - oz) / dz, ox, oy, dx, dy, maxDistance, best);
+        }
+        return best;
+    }
+
+    private double tubeCandidate(double t, double oz, double dz, double maxDistance, double best) {
+        if (t > 0 && t < best && t <= maxDistance && Math.abs(oz + t * dz) <= halfHeight) {
+            return t;
+        }
+        return best;
+    }
+
+    private double capCandidate(double t, double ox, double oy, double dx, double dy, double maxDistance,
+            double best) {
+        if (t > 0 && t < best && t <= maxDistance) {
+            double x = ox + t * dx, y = oy + t * dy;
+            if (x * x + y * y <= radiusSquared) {
+                return t;
+            }
+        }
+        return best;
+    }
+
+    @Override
+    protected CollisionData localCheckCollision(Ray ray) {
+        double t = localHitDistance(ray.ox, ray.oy, ray.oz, ray.dx, ray.dy, ray.dz, ray.maxDistance);
+        if (t == Double.POSITIVE_INFINITY) {
+            return CollisionData.noCollision();
+        }
+        double x = ray.ox + t * ray.dx, y = ray.oy + t * ray.dy, z = ray.oz + t * ray.dz;
+        // The kernel's cap candidates are recomputed with the same arithmetic, so equality is exact.
+        if (capped && ray.dz != 0) {
+            if (t == (halfHeight - ray.oz) / ray.dz) {
+                return capHit(t, x, y, 1);
+            }
+            if (t == (-halfHeight - ray.oz) / ray.dz) {
+                return capHit(t, x, y, -1);
+            }
+        }
+        double phi = Math.atan2(y, x);
+        if (phi < 0) {
+            phi += 2 * Math.PI;
+        }
+        double v = Math.min(1, Math.max(0, (z + halfHeight) / height));
+        return new CollisionData(this, t, new Vector3(x, y, 0), new Vector3(-y, x, 0), phi / (2 * Math.PI), v);
+    }
+
+    private CollisionData capHit(double t, double x, double y, double side) {
+        return new CollisionData(this, t, new Vector3(0, 0, side), Vector3.UNIT_X,
+                0.5 * (x / radius + 1), 0.5 * (y / radius + 1));
+    }
+
+    @Override
+    public AABB getLocalBounds() {
+        return new AABB(-radius, -radius, -halfHeight, radius, radius, halfHeight);
+    }
+
+    @Override
+    public String toString() {
+        return "Cylinder[radius=" + radius + ", height=" + height + (capped ? ", capped" : ", open") + ", "
+                + getTransform() + "]";
+    }
+}

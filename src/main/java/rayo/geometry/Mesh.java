@@ -1,0 +1,269 @@
+package rayo.geometry;
+
+import java.util.Arrays;
+import rayo.math.Transform;
+import rayo.math.Vector3;
+
+/**
+ * A triangle mesh, "un conjunto de triángulos", stored flat as the fast path wants: shared
+ * arrays of vertex positions ({@code x, y, z} per vertex), optional vertex normals
+ * ({@code x, y, z} per vertex) and UVs ({@code u, v} per vertex), and a triangle array of
+ * three vertex indices per triangle. No {@link Triangle} object is built per triangle.
+ *
+ * <p>A ray is tested first against the mesh's precomputed {@link AABB} ("para acelerar el
+ * cálculo de la intersección, se suele precalcular un AABB"), then against every triangle
+ * by Möller–Trumbore, keeping the nearest; nothing is allocated per triangle. (For large
+ * meshes a bounding volume hierarchy replaces the linear scan.) A hit reports the triangle's
+ * index in the array ({@link CollisionData#getTriangleIndex()}) and its barycentrics.
+ *
+ * <p>Shading: with normals, the interpolated vertex normal; without, the flat geometric
+ * normal of the triangle ({@code e₁ × e₂}, counter-clockwise outward). UV: interpolated from
+ * the vertex UVs; <b>without UVs, {@code (u, v) = (b₁, b₂)}</b>, the barycentrics of the
+ * triangle hit. Tangent: {@code ∂p/∂u} of the triangle's UV layout, or its first edge.
+ *
+ * <p>Degenerate triangles (collinear vertices, repeated indices), which real files contain,
+ * are accepted and never hit; {@link #isDegenerate(int)} tells which they are.
+ */
+public final class Mesh extends Primitive {
+
+    private final double[] positions;
+    private final int[] triangles;
+    private final double[] normals;
+    private final double[] uvs;
+    private final long[] degenerate;
+    private final int degenerateCount;
+    private final AABB bounds;
+
+    /** A mesh of positions and triangles only (flat normals, barycentric UVs), without transform. */
+    public Mesh(double[] positions, int[] triangles) {
+        this(positions, triangles, null, null, Transform.identity());
+    }
+
+    /**
+     * A mesh from flat arrays, copied here; {@code normals} and {@code uvs} may be null.
+     *
+     * @param positions {@code x, y, z} per vertex
+     * @param triangles three vertex indices per triangle, counter-clockwise seen from outside
+     * @param normals {@code x, y, z} per vertex (normalised here), or null
+     * @param uvs {@code u, v} per vertex, or null
+     * @param transform local to world
+     * @throws IllegalArgumentException if an array's length does not fit (positions and
+     *     normals a multiple of 3, UVs two per vertex, triangles a non-zero multiple of 3),
+     *     an index is out of range, a value is not finite or a normal is zero
+     */
+    public Mesh(double[] positions, int[] triangles, double[] normals, double[] uvs, Transform transform) {
+        super(transform);
+        if (positions.length == 0 || positions.length % 3 != 0) {
+            throw new IllegalArgumentException("Mesh positions need x, y, z per vertex and at least one vertex, "
+                    + "but the array has " + positions.length + " values");
+        }
+        if (triangles.length == 0 || triangles.length % 3 != 0) {
+            throw new IllegalArgumentException("Mesh triangles need three indices each and at least one triangle, "
+                    + "but the array has " + triangles.length + " indices");
+        }
+        int vertexCount = positions.length / 3;
+        requireFinite("position", positions, 3);
+        if (normals != null && normals.length != positions.length) {
+            throw new IllegalArgumentException("Mesh normals need x, y, z per vertex: " + positions.length
+                    + " values for " + vertexCount + " vertices, but the array has " + normals.length);
+        }
+        if (uvs != null && uvs.length != 2 * vertexCount) {
+            throw new IllegalArgumentException("Mesh UVs need u, v per vertex: " + 2 * vertexCount + " values for "
+                    + vertexCount + " vertices, but the array has " + uvs.length);
+        }
+        for (int i = 0; i < triangles.length; i++) {
+            if (triangles[i] < 0 || triangles[i] >= vertexCount) {
+                throw new IllegalArgumentException("Mesh triangle " + i / 3 + " refers to vertex " + triangles[i]
+                        + ", but the vertices are 0.." + (vertexCount - 1));
+            }
+        }
+        this.positions = positions.clone();
+        this.triangles = triangles.clone();
+        this.normals = normals == null ? null : unitNormals(normals);
+        if (uvs != null) {
+            requireFinite("UV", uvs, 2);
+        }
+        this.uvs = uvs == null ? null : uvs.clone();
+        int count = triangles.length / 3;
+        this.degenerate = new long[(count + 63) / 64];
+        int found = 0;
+        for (int tri = 0; tri < count; tri++) {
+            int a = 3 * this.triangles[3 * tri], b = 3 * this.triangles[3 * tri + 1], c = 3 * this.triangles[3 * tri + 2];
+            double[] p = this.positions;
+            if (MollerTrumbore.isDegenerate(p[a], p[a + 1], p[a + 2], p[b], p[b + 1], p[b + 2], p[c], p[c + 1], p[c + 2])) {
+                degenerate[tri >>> 6] |= 1L << tri;
+                found++;
+            }
+        }
+        this.degenerateCount = found;
+        double x0 = Double.POSITIVE_INFINITY, y0 = x0, z0 = x0, x1 = -x0, y1 = -x0, z1 = -x0;
+        for (int index : this.triangles) {
+            int v = 3 * index;
+            x0 = Math.min(x0, positions[v]); y0 = Math.min(y0, positions[v + 1]); z0 = Math.min(z0, positions[v + 2]);
+            x1 = Math.max(x1, positions[v]); y1 = Math.max(y1, positions[v + 1]); z1 = Math.max(z1, positions[v + 2]);
+        }
+        this.bounds = new AABB(x0, y0, z0, x1, y1, z1);
+    }
+
+    /** The number of triangles. */
+    public int getTriangleCount() {
+        return triangles.length / 3;
+    }
+
+    /** The number of vertices. */
+    public int getVertexCount() {
+        return positions.length / 3;
+    }
+
+    /** How many triangles are degenerate (and never hit). */
+    public int getDegenerateCount() {
+        return degenerateCount;
+    }
+
+    /** Whether triangle {@code triangle} is degenerate: collinear vertices, so no normal and never a hit. */
+    public boolean isDegenerate(int triangle) {
+        checkTriangle(triangle);
+        return (degenerate[triangle >>> 6] & (1L << triangle)) != 0;
+    }
+
+    /** Vertex {@code index} of the mesh, local space. */
+    public Vector3 getVertex(int index) {
+        if (index < 0 || index >= getVertexCount()) {
+            throw new IndexOutOfBoundsException("vertex " + index + " of 0.." + (getVertexCount() - 1));
+        }
+        return new Vector3(positions[3 * index], positions[3 * index + 1], positions[3 * index + 2]);
+    }
+
+    /** The vertex index of corner {@code corner} (0..2) of triangle {@code triangle}. */
+    public int getTriangleVertex(int triangle, int corner) {
+        checkTriangle(triangle);
+        if (corner < 0 || corner > 2) {
+            throw new IndexOutOfBoundsException("a triangle has corners 0, 1 and 2, not " + corner);
+        }
+        return triangles[3 * triangle + corner];
+    }
+
+    /** Whether vertex normals were given. */
+    public boolean hasNormals() {
+        return normals != null;
+    }
+
+    /** Whether vertex UVs were given. */
+    public boolean hasUVs() {
+        return uvs != null;
+    }
+
+    @Override
+    protected double localHitDistance(double ox, double oy, double oz, double dx, double dy, double dz,
+            double maxDistance) {
+        return nearest(ox, oy, oz, dx, dy, dz, maxDistance, null);
+    }
+
+    /**
+     * The nearest triangle hit: returns {@code t} (or {@code +∞}) and, when {@code hit} is not
+     * null, writes {@code b₁, b₂} and the triangle index there.
+     */
+    private double nearest(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance,
+            double[] hit) {
+        if (Slabs.misses(bounds.minX, bounds.minY, bounds.minZ, bounds.maxX, bounds.maxY, bounds.maxZ,
+                ox, oy, oz, 1 / dx, 1 / dy, 1 / dz, maxDistance)) {
+            return Double.POSITIVE_INFINITY;
+        }
+        double best = maxDistance;
+        int bestTriangle = -1;
+        double[] p = positions;
+        int[] tri = triangles;
+        for (int i = 0, n = tri.length / 3; i < n; i++) {
+            if ((degenerate[i >>> 6] & (1L << i)) != 0) {
+                continue;
+            }
+            int a = 3 * tri[3 * i], b = 3 * tri[3 * i + 1], c = 3 * tri[3 * i + 2];
+            double t = MollerTrumbore.intersect(p[a], p[a + 1], p[a + 2], p[b], p[b + 1], p[b + 2],
+                    p[c], p[c + 1], p[c + 2], ox, oy, oz, dx, dy, dz, best, hit);
+            if (t != Double.POSITIVE_INFINITY) {
+                best = t;
+                bestTriangle = i;
+            }
+        }
+        if (bestTriangle < 0) {
+            return Double.POSITIVE_INFINITY;
+        }
+        if (hit != null) {
+            hit[2] = bestTriangle;
+        }
+        return best;
+    }
+
+    @Override
+    protected CollisionData localCheckCollision(Ray ray) {
+        double[] hit = new double[3];
+        double t = nearest(ray.ox, ray.oy, ray.oz, ray.dx, ray.dy, ray.dz, ray.maxDistance, hit);
+        if (t == Double.POSITIVE_INFINITY) {
+            return CollisionData.noCollision();
+        }
+        double b1 = hit[0], b2 = hit[1], b0 = 1 - b1 - b2;
+        int triangle = (int) hit[2];
+        int ia = triangles[3 * triangle], ib = triangles[3 * triangle + 1], ic = triangles[3 * triangle + 2];
+        Vector3 p0 = getVertex(ia);
+        Vector3 e1 = getVertex(ib).subtract(p0);
+        Vector3 e2 = getVertex(ic).subtract(p0);
+        Vector3 geometric = e1.crossProduct(e2).normalize();
+        Vector3 normal = geometric;
+        if (normals != null) {
+            double[] n = normals;
+            normal = Triangles.interpolatedNormal(b0, b1, b2, n[3 * ia], n[3 * ia + 1], n[3 * ia + 2],
+                    n[3 * ib], n[3 * ib + 1], n[3 * ib + 2], n[3 * ic], n[3 * ic + 1], n[3 * ic + 2], geometric);
+        }
+        double u = b1, v = b2;
+        Vector3 tangent = e1;
+        if (uvs != null) {
+            u = b0 * uvs[2 * ia] + b1 * uvs[2 * ib] + b2 * uvs[2 * ic];
+            v = b0 * uvs[2 * ia + 1] + b1 * uvs[2 * ib + 1] + b2 * uvs[2 * ic + 1];
+            tangent = Triangles.uTangent(e1, e2, uvs[2 * ib] - uvs[2 * ia], uvs[2 * ib + 1] - uvs[2 * ia + 1],
+                    uvs[2 * ic] - uvs[2 * ia], uvs[2 * ic + 1] - uvs[2 * ia + 1]);
+        }
+        return new CollisionData(this, t, null, normal, geometric, tangent, u, v, true, triangle, b1, b2);
+    }
+
+    /** The box around the triangles' vertices (vertices no triangle uses are left out). */
+    @Override
+    public AABB getLocalBounds() {
+        return bounds;
+    }
+
+    private void checkTriangle(int triangle) {
+        if (triangle < 0 || triangle >= getTriangleCount()) {
+            throw new IndexOutOfBoundsException("triangle " + triangle + " of 0.." + (getTriangleCount() - 1));
+        }
+    }
+
+    private static void requireFinite(String what, double[] values, int perVertex) {
+        for (int i = 0; i < values.length; i++) {
+            if (!Double.isFinite(values[i])) {
+                throw new IllegalArgumentException("Mesh " + what + " of vertex " + i / perVertex + " is not finite: "
+                        + Arrays.toString(Arrays.copyOfRange(values, i - i % perVertex, i - i % perVertex + perVertex)));
+            }
+        }
+    }
+
+    private static double[] unitNormals(double[] normals) {
+        requireFinite("normal", normals, 3);
+        double[] unit = new double[normals.length];
+        for (int i = 0; i < normals.length; i += 3) {
+            double x = normals[i], y = normals[i + 1], z = normals[i + 2];
+            double len = Math.sqrt(x * x + y * y + z * z);
+            if (!(len > 0)) {
+                throw new IllegalArgumentException("Mesh normal of vertex " + i / 3 + " is the zero vector");
+            }
+            unit[i] = x / len;
+            unit[i + 1] = y / len;
+            unit[i + 2] = z / len;
+        }
+        return unit;
+    }
+
+    @Override
+    public String toString() {
+        return "Mesh[" + getTriangleCount() + " triangles, " + getVertexCount() + " vertices, " + getTransform() + "]";
+    }
+}

@@ -1,0 +1,87 @@
+package rayo.geometry;
+
+import rayo.math.Transform;
+import rayo.math.Vector3;
+
+/**
+ * The infinite plane {@code p·n = 0} through the local origin with unit normal {@code n}.
+ *
+ * <p>The lecture's derivation: substituting {@code p = o + t·d} in {@code (p − p₀)·n = 0}
+ * with {@code p₀} at the origin gives {@code t = −(o·n)/(d·n)}. A ray parallel to the plane
+ * ({@code d·n = 0}) never collides, not even one lying in it: "puede no colisionar nunca".
+ *
+ * <p>Normal: {@code n}, on both sides (it is "outward" on the side it points to). UV:
+ * planar, the coordinates {@code u = p·e₁}, {@code v = p·e₂} in an orthonormal basis
+ * {@code (e₁, e₂, n)} of the plane (Duff et al.), unbounded; tangent {@code e₁}. The plane
+ * has no bounds.
+ */
+public final class Plane extends Primitive {
+
+    private final double nx;
+    private final double ny;
+    private final double nz;
+    private final Vector3 normal;
+    private final Vector3 tangent;
+    private final Vector3 bitangent;
+
+    /** The plane through the origin with normal {@code normal} (normalised here), without transform. */
+    public Plane(Vector3 normal) {
+        this(normal, Transform.identity());
+    }
+
+    /**
+     * The plane through the local origin with normal {@code normal} (normalised here),
+     * placed by {@code transform}.
+     *
+     * @throws ArithmeticException if the normal is the zero vector
+     */
+    public Plane(Vector3 normal, Transform transform) {
+        super(transform);
+        this.normal = normal.normalize();
+        this.nx = this.normal.x();
+        this.ny = this.normal.y();
+        this.nz = this.normal.z();
+        double sign = Math.copySign(1.0, nz);
+        double a = -1 / (sign + nz);
+        double b = nx * ny * a;
+        this.tangent = new Vector3(1 + sign * nx * nx * a, sign * b, -sign * nx);
+        this.bitangent = new Vector3(b, sign + ny * ny * a, -ny);
+    }
+
+    /** The unit normal {@code n} in local space. */
+    public Vector3 getNormal() {
+        return normal;
+    }
+
+    @Override
+    protected double localHitDistance(double ox, double oy, double oz, double dx, double dy, double dz,
+            double maxDistance) {
+        double collide = dx * nx + dy * ny + dz * nz;
+        if (collide == 0) {
+            return Double.POSITIVE_INFINITY;
+        }
+        double t = -(ox * nx + oy * ny + oz * nz) / collide;
+        return t > 0 && t <= maxDistance ? t : Double.POSITIVE_INFINITY;
+    }
+
+    @Override
+    protected CollisionData localCheckCollision(Ray ray) {
+        double t = localHitDistance(ray.ox, ray.oy, ray.oz, ray.dx, ray.dy, ray.dz, ray.maxDistance);
+        if (t == Double.POSITIVE_INFINITY) {
+            return CollisionData.noCollision();
+        }
+        Vector3 p = new Vector3(ray.ox + t * ray.dx, ray.oy + t * ray.dy, ray.oz + t * ray.dz);
+        return new CollisionData(this, t, normal, tangent, p.dotProduct(tangent), p.dotProduct(bitangent));
+    }
+
+    /** Unbounded: a plane is kept out of bounding-volume trees and tested apart. */
+    @Override
+    public AABB getLocalBounds() {
+        return AABB.unbounded();
+    }
+
+    @Override
+    public String toString() {
+        return "Plane[normal=" + normal + ", " + getTransform() + "]";
+    }
+}

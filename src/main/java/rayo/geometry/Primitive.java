@@ -1,0 +1,178 @@
+package rayo.geometry;
+
+import java.util.Objects;
+import rayo.math.Transform;
+import rayo.math.Vector3;
+
+/**
+ * A shape defined in its own local space, at the origin and without rotation, and placed in
+ * the world by its TRS {@link Transform}: the lecture's "transformar el rayo a espacio
+ * local".
+ *
+ * <p>A subclass writes one method, {@link #localCheckCollision(Ray)}, against its canonical
+ * shape. {@link #checkCollision(Ray)} does the rest:
+ * <ol>
+ *   <li>moves the world ray into local space with the precomputed inverse,
+ *       {@code o' = M⁻¹·o}, {@code d' = M⁻¹·d}, <em>without renormalising</em> {@code d'},
+ *       so that {@code o' + t·d'} is the local image of {@code o + t·d} and one {@code t}
+ *       serves both spaces;</li>
+ *   <li>intersects there;</li>
+ *   <li>brings the result back: the point from {@code t} on the world ray, the normal by
+ *       the inverse transpose {@code (M⁻¹)ᵀ·n} (which keeps it perpendicular to the surface
+ *       under non-uniform scale) and the tangent by {@code M}, both renormalised.</li>
+ * </ol>
+ *
+ * <p>{@link #hitDistance(Ray)} is the allocation-free form of the same query for hot loops
+ * and shadow rays: only the {@code t} of the nearest hit. rayo's primitives implement it by
+ * overriding {@link #localHitDistance}; a subclass that does not gets a correct default
+ * built on {@code localCheckCollision}.
+ *
+ * <p>Each primitive also reports its bounds: {@link #getLocalBounds()} in local space and
+ * {@link #getWorldBounds()}, the axis-aligned box around the transformed local bounds.
+ */
+public abstract class Primitive {
+
+    private final Transform transform;
+    /** Whether the transform is the identity, so rays go to local space as they are. */
+    private final boolean identity;
+    // The world-to-local matrix M⁻¹, top three rows (the bottom row of an affine matrix is 0 0 0 1).
+    private final double i00, i01, i02, i03, i10, i11, i12, i13, i20, i21, i22, i23;
+    private AABB worldBounds;
+
+    /**
+     * A primitive placed by {@code transform} (local to world).
+     *
+     * @throws NullPointerException if {@code transform} is null
+     */
+    protected Primitive(Transform transform) {
+        this.transform = Objects.requireNonNull(transform, "transform");
+        double[] inv = transform.inverse().toArray();
+        i00 = inv[0]; i01 = inv[1]; i02 = inv[2]; i03 = inv[3];
+        i10 = inv[4]; i11 = inv[5]; i12 = inv[6]; i13 = inv[7];
+        i20 = inv[8]; i21 = inv[9]; i22 = inv[10]; i23 = inv[11];
+        identity = transform.equals(Transform.identity());
+    }
+
+    /** The transform from local to world space. */
+    public final Transform getTransform() {
+        return transform;
+    }
+
+    /**
+     * The nearest hit of {@code worldRay} with this primitive, in world space, or
+     * {@link CollisionData#noCollision()}. A hit counts when {@code 0 < t ≤ t_max}; a ray that
+     * starts inside a closed shape hits it where it leaves.
+     */
+    public CollisionData checkCollision(Ray worldRay) {
+        Ray local = toLocal(worldRay);
+        CollisionData hit = localCheckCollision(local);
+        if (!hit.isHit() || !(hit.getT() <= worldRay.maxDistance)) {
+            return CollisionData.noCollision();
+        }
+        return identity ? hit.atPoint(worldRay) : hit.toWorld(transform, worldRay);
+    }
+
+    /**
+     * The nearest hit of a ray given in local space, against the canonical shape, as the
+     * lecture writes it. The ray's direction is not unit length in general; {@code t} is in
+     * its units. Return {@code new CollisionData(this, t, normal[, tangent, u, v])} with the
+     * outward local normal, or {@link CollisionData#noCollision()}. Hits at {@code t ≤ 0} or
+     * beyond {@link Ray#getMaxDistance()} must not be returned.
+     */
+    protected abstract CollisionData localCheckCollision(Ray localRay);
+
+    /**
+     * The {@code t} of the nearest hit of {@code worldRay}, or {@code +∞} for a miss: the same
+     * answer as {@code checkCollision(worldRay).getT()}, without building the result.
+     * Allocates nothing for rayo's primitives.
+     */
+    public double hitDistance(Ray worldRay) {
+        return hitDistance(worldRay, worldRay.maxDistance);
+    }
+
+    /** {@link #hitDistance(Ray)} with the ray's maximum distance replaced by {@code maxDistance}. */
+    final double hitDistance(Ray worldRay, double maxDistance) {
+        if (identity) {
+            return localHitDistance(worldRay.ox, worldRay.oy, worldRay.oz,
+                    worldRay.dx, worldRay.dy, worldRay.dz, maxDistance);
+        }
+        double ox = worldRay.ox, oy = worldRay.oy, oz = worldRay.oz;
+        double dx = worldRay.dx, dy = worldRay.dy, dz = worldRay.dz;
+        return localHitDistance(
+                i00 * ox + i01 * oy + i02 * oz + i03,
+                i10 * ox + i11 * oy + i12 * oz + i13,
+                i20 * ox + i21 * oy + i22 * oz + i23,
+                i00 * dx + i01 * dy + i02 * dz,
+                i10 * dx + i11 * dy + i12 * dz,
+                i20 * dx + i21 * dy + i22 * dz,
+                maxDistance);
+    }
+
+    /**
+     * Whether something of this primitive lies on the ray at some {@code 0 < t ≤ t_max}: the
+     * shadow-ray query. Same answer as {@code hitDistance(ray) < ∞}.
+     */
+    public boolean intersects(Ray worldRay) {
+        return hitDistance(worldRay) != Double.POSITIVE_INFINITY;
+    }
+
+    /**
+     * The lecture's visibility function {@code V(x, y)} against this primitive (or group):
+     * whether nothing of it blocks the open segment between the world points {@code x} and
+     * {@code y}. See {@link Visibility} for the epsilon that keeps a surface from shadowing
+     * itself.
+     */
+    public boolean visible(Vector3 x, Vector3 y) {
+        return Visibility.visible(this, x, y);
+    }
+
+    /**
+     * The {@code t} of the nearest hit of the local ray {@code o + t·d} with
+     * {@code 0 < t ≤ maxDistance}, or {@code +∞}. Overridden by rayo's primitives with an
+     * allocation-free kernel; this default builds the ray and calls
+     * {@link #localCheckCollision(Ray)}.
+     */
+    protected double localHitDistance(double ox, double oy, double oz, double dx, double dy, double dz,
+            double maxDistance) {
+        CollisionData hit = localCheckCollision(new Ray(ox, oy, oz, dx, dy, dz, maxDistance));
+        return hit.isHit() && hit.getT() <= maxDistance ? hit.getT() : Double.POSITIVE_INFINITY;
+    }
+
+    /** The bounds of the canonical shape in local space; unbounded for a plane. */
+    public abstract AABB getLocalBounds();
+
+    /**
+     * The axis-aligned box around this primitive in world space: the local bounds carried
+     * by the transform ({@link AABB#transform}); computed once.
+     */
+    public final AABB getWorldBounds() {
+        AABB bounds = worldBounds;
+        if (bounds == null) {
+            bounds = identity ? getLocalBounds() : getLocalBounds().transform(transform);
+            worldBounds = bounds;
+        }
+        return bounds;
+    }
+
+    /** {@code worldRay} in local space: {@code M⁻¹·o}, {@code M⁻¹·d}, same maximum distance. */
+    final Ray toLocal(Ray worldRay) {
+        if (identity) {
+            return worldRay;
+        }
+        double ox = worldRay.ox, oy = worldRay.oy, oz = worldRay.oz;
+        double dx = worldRay.dx, dy = worldRay.dy, dz = worldRay.dz;
+        return new Ray(
+                i00 * ox + i01 * oy + i02 * oz + i03,
+                i10 * ox + i11 * oy + i12 * oz + i13,
+                i20 * ox + i21 * oy + i22 * oz + i23,
+                i00 * dx + i01 * dy + i02 * dz,
+                i10 * dx + i11 * dy + i12 * dz,
+                i20 * dx + i21 * dy + i22 * dz,
+                worldRay.maxDistance);
+    }
+
+    @Override
+    public String toString() {
+        return getClass().getSimpleName() + "[" + transform + "]";
+    }
+}

@@ -1,0 +1,156 @@
+package rayo.geometry;
+
+import rayo.math.Vector3;
+
+/**
+ * A ray {@code R(t) = o + t·d}, the lecture's {@code P = P₀ + t·V}: a position (the origin
+ * {@code o}), a direction {@code d} and a maximum distance {@code t_max}.
+ *
+ * <p><b>The direction is not normalised.</b> {@code t} counts lengths of {@code d}: the point
+ * at {@code t} is {@code o + t·d}, at a Euclidean distance {@code t·|d|} from the origin. For
+ * a unit direction {@code t} is the distance itself. Keeping {@code d} as given is what lets a
+ * primitive move the ray into its local space ({@code M⁻¹·o}, {@code M⁻¹·d}) without
+ * renormalising, so that the same {@code t} names the same point in both spaces. A hit counts
+ * when {@code 0 < t ≤ t_max}; {@code t_max} is measured in the same units as {@code t}.
+ *
+ * <p>The inverse direction {@code (1/d_x, 1/d_y, 1/d_z)} is precomputed for the slab tests
+ * of boxes and bounds; a zero component gives a signed infinity there, which the slab test
+ * relies on. Immutable; the components are also kept as plain fields so that the
+ * intersection kernels read them without a pointer chase.
+ */
+public final class Ray {
+
+    final double ox;
+    final double oy;
+    final double oz;
+    final double dx;
+    final double dy;
+    final double dz;
+    final double invDx;
+    final double invDy;
+    final double invDz;
+    final double maxDistance;
+    private final Vector3 position;
+    private final Vector3 direction;
+
+    /**
+     * The ray from {@code position} along {@code direction} with no maximum distance
+     * ({@code t_max = +∞}).
+     *
+     * @throws IllegalArgumentException if the direction is the zero vector
+     */
+    public Ray(Vector3 position, Vector3 direction) {
+        this(position, direction, Double.POSITIVE_INFINITY);
+    }
+
+    /**
+     * The ray from {@code position} along {@code direction}, whose hits count up to
+     * {@code t = maxDistance}.
+     *
+     * @throws IllegalArgumentException if the direction is the zero vector, or if
+     *     {@code maxDistance} is negative or NaN ({@code +∞} is allowed)
+     * @throws NullPointerException if {@code position} or {@code direction} is null
+     */
+    public Ray(Vector3 position, Vector3 direction, double maxDistance) {
+        if (direction.x() == 0 && direction.y() == 0 && direction.z() == 0) {
+            throw new IllegalArgumentException("Ray direction must not be the zero vector (position " + position + ")");
+        }
+        if (!(maxDistance >= 0)) {
+            throw new IllegalArgumentException("Ray maximum distance must be >= 0 (or +Infinity), but is " + maxDistance);
+        }
+        this.position = position;
+        this.direction = direction;
+        this.ox = position.x();
+        this.oy = position.y();
+        this.oz = position.z();
+        this.dx = direction.x();
+        this.dy = direction.y();
+        this.dz = direction.z();
+        this.invDx = 1 / dx;
+        this.invDy = 1 / dy;
+        this.invDz = 1 / dz;
+        this.maxDistance = maxDistance;
+    }
+
+    /**
+     * The ray for components already known to be valid: a local ray made by an invertible
+     * transform of a valid world ray. Package-private; no checks.
+     */
+    Ray(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance) {
+        this.ox = ox;
+        this.oy = oy;
+        this.oz = oz;
+        this.dx = dx;
+        this.dy = dy;
+        this.dz = dz;
+        this.invDx = 1 / dx;
+        this.invDy = 1 / dy;
+        this.invDz = 1 / dz;
+        this.maxDistance = maxDistance;
+        this.position = new Vector3(ox, oy, oz);
+        this.direction = new Vector3(dx, dy, dz);
+    }
+
+    /**
+     * The segment from {@code from} to {@code to} as a ray: direction {@code to − from},
+     * maximum distance 1, so {@code t ∈ (0, 1]} covers the segment and {@code t = 1} is
+     * {@code to}.
+     *
+     * @throws IllegalArgumentException if the two points are equal
+     */
+    public static Ray between(Vector3 from, Vector3 to) {
+        if (from.equals(to)) {
+            throw new IllegalArgumentException("Ray.between needs two different points, but both are " + from);
+        }
+        return new Ray(from, to.subtract(from), 1);
+    }
+
+    /** The origin {@code o}. */
+    public Vector3 getPosition() {
+        return position;
+    }
+
+    /** The direction {@code d}, as given (not normalised). */
+    public Vector3 getDirection() {
+        return direction;
+    }
+
+    /** The largest {@code t} at which a hit still counts; {@code +∞} when unbounded. */
+    public double getMaxDistance() {
+        return maxDistance;
+    }
+
+    /**
+     * One component of the inverse direction, {@code 1/d_axis} (axis 0, 1, 2 for x, y, z);
+     * a zero component of {@code d} gives ±∞, with the sign of that zero.
+     *
+     * @throws IndexOutOfBoundsException if {@code axis} is not 0, 1 or 2
+     */
+    public double getInverseDirection(int axis) {
+        switch (axis) {
+            case 0: return invDx;
+            case 1: return invDy;
+            case 2: return invDz;
+            default: throw new IndexOutOfBoundsException("axis must be 0, 1 or 2, but is " + axis);
+        }
+    }
+
+    /** The same position and direction with another maximum distance. */
+    public Ray withMaxDistance(double maxDistance) {
+        return new Ray(position, direction, maxDistance);
+    }
+
+    /**
+     * The point {@code o + t·d}.
+     *
+     * @throws IllegalArgumentException if {@code t} is not finite or the point overflows
+     */
+    public Vector3 pointAt(double t) {
+        return new Vector3(ox + t * dx, oy + t * dy, oz + t * dz);
+    }
+
+    @Override
+    public String toString() {
+        return "Ray[position=" + position + ", direction=" + direction + ", maxDistance=" + maxDistance + "]";
+    }
+}

@@ -1,0 +1,42 @@
+package rayo.geometry;
+
+import rayo.math.Vector3;
+
+/** Shading helpers shared by {@link Triangle} and {@link Mesh}. Package-private. */
+final class Triangles {
+
+    private Triangles() {
+    }
+
+    /**
+     * {@code normalize(b₀n₀ + b₁n₁ + b₂n₂)}, or {@code fallback} when the sum is (nearly) zero,
+     * as it is between opposed vertex normals.
+     */
+    static Vector3 interpolatedNormal(double b0, double b1, double b2, double n0x, double n0y, double n0z,
+            double n1x, double n1y, double n1z, double n2x, double n2y, double n2z, Vector3 fallback) {
+        double x = b0 * n0x + b1 * n1x + b2 * n2x;
+        double y = b0 * n0y + b1 * n1y + b2 * n2y;
+        double z = b0 * n0z + b1 * n1z + b2 * n2z;
+        double len2 = x * x + y * y + z * z;
+        if (!(len2 > 1e-24)) {
+            return fallback;
+        }
+        double inv = 1 / Math.sqrt(len2);
+        return new Vector3(x * inv, y * inv, z * inv);
+    }
+
+    /**
+     * The direction {@code ∂p/∂u} of a triangle with edges {@code e₁, e₂} whose UV edges are
+     * {@code (du₁, dv₁)}, {@code (du₂, dv₂)}: solving {@code e₁ = du₁·∂p/∂u + dv₁·∂p/∂v},
+     * {@code e₂ = du₂·∂p/∂u + dv₂·∂p/∂v} gives {@code ∂p/∂u = (dv₂·e₁ − dv₁·e₂)/(du₁dv₂ − du₂dv₁)}.
+     * When the UV triangle is degenerate (zero determinant), {@code e₁}.
+     */
+    static Vector3 uTangent(Vector3 e1, Vector3 e2, double du1, double dv1, double du2, double dv2) {
+        double det = du1 * dv2 - du2 * dv1;
+        if (det == 0) {
+            return e1;
+        }
+        Vector3 dpdu = e1.scale(dv2).subtract(e2.scale(dv1)).scale(1 / det);
+        return dpdu.magnitudeSquared() > 0 ? dpdu : e1;
+    }
+}
