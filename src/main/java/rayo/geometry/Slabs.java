@@ -82,6 +82,7 @@ final class Slabs {
     static CollisionData faceHit(Primitive primitive, double t, Ray ray, double minX, double minY, double minZ,
             double maxX, double maxY, double maxZ) {
         double[] p = {ray.ox + t * ray.dx, ray.oy + t * ray.dy, ray.oz + t * ray.dz};
+        double[] d = {ray.dx, ray.dy, ray.dz};
         double[] lo = {minX, minY, minZ};
         double[] hi = {maxX, maxY, maxZ};
         int axis = 0;
@@ -93,7 +94,8 @@ final class Slabs {
             if (Math.min(toLow, toHigh) < best) {
                 best = Math.min(toLow, toHigh);
                 axis = i;
-                high = toHigh < toLow;
+                // On a flat box both faces coincide: the one the ray meets is the one facing it.
+                high = toHigh < toLow || (toHigh == toLow && d[i] < 0);
             }
         }
         int b = (axis + 1) % 3;
