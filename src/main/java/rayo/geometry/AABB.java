@@ -199,6 +199,13 @@ public final class AABB extends Primitive {
         return entry <= exit && exit >= 0 ? new Span(entry, exit) : Span.EMPTY;
     }
 
+    /** The slab test with the ray's precomputed inverse direction (an AABB is never transformed). */
+    @Override
+    public double hitDistance(Ray ray) {
+        return Slabs.hitDistance(minX, minY, minZ, maxX, maxY, maxZ, ray.ox, ray.oy, ray.oz,
+                ray.invDx, ray.invDy, ray.invDz, ray.maxDistance);
+    }
+
     @Override
     protected double localHitDistance(double ox, double oy, double oz, double dx, double dy, double dz,
             double maxDistance) {

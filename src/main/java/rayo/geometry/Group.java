@@ -83,11 +83,10 @@ public final class Group extends Primitive {
     @Override
     protected double localHitDistance(double ox, double oy, double oz, double dx, double dy, double dz,
             double maxDistance) {
-        Ray ray = new Ray(ox, oy, oz, dx, dy, dz, maxDistance);
         double best = maxDistance;
         boolean hit = false;
         for (Primitive child : children) {
-            double t = child.hitDistance(ray, best);
+            double t = child.hitDistance(ox, oy, oz, dx, dy, dz, best);
             if (t != Double.POSITIVE_INFINITY) { // a child reports only hits within best
                 best = t;
                 hit = true;

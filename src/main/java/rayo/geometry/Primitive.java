@@ -87,17 +87,20 @@ public abstract class Primitive {
      * Allocates nothing for rayo's primitives.
      */
     public double hitDistance(Ray worldRay) {
-        return hitDistance(worldRay, worldRay.maxDistance);
+        return hitDistance(worldRay.ox, worldRay.oy, worldRay.oz, worldRay.dx, worldRay.dy, worldRay.dz,
+                worldRay.maxDistance);
     }
 
-    /** {@link #hitDistance(Ray)} with the ray's maximum distance replaced by {@code maxDistance}. */
-    final double hitDistance(Ray worldRay, double maxDistance) {
+    /**
+     * {@link #hitDistance(Ray)} for the ray {@code o + t·d} given by its components in the
+     * parent space, with maximum distance {@code maxDistance}: moves it into local space with
+     * {@code M⁻¹} and calls {@link #localHitDistance}. Lets a {@link Group} pass a ray on to
+     * its children without building a {@code Ray} object.
+     */
+    final double hitDistance(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance) {
         if (identity) {
-            return localHitDistance(worldRay.ox, worldRay.oy, worldRay.oz,
-                    worldRay.dx, worldRay.dy, worldRay.dz, maxDistance);
+            return localHitDistance(ox, oy, oz, dx, dy, dz, maxDistance);
         }
-        double ox = worldRay.ox, oy = worldRay.oy, oz = worldRay.oz;
-        double dx = worldRay.dx, dy = worldRay.dy, dz = worldRay.dz;
         return localHitDistance(
                 i00 * ox + i01 * oy + i02 * oz + i03,
                 i10 * ox + i11 * oy + i12 * oz + i13,
