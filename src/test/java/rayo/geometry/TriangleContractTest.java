@@ -1,0 +1,23 @@
+package rayo.geometry;
+
+import rayo.geometry.contract.PrimitiveContract;
+import rayo.geometry.contract.ReferenceShape;
+import rayo.geometry.contract.ReferenceShapes;
+import rayo.math.Transform;
+import rayo.math.Vector3;
+
+/** The contract on a flat {@link Triangle}. */
+class TriangleContractTest extends PrimitiveContract {
+
+    @Override
+    protected Primitive create(Transform transform) {
+        return new Triangle(new Vector3(-1, -0.5, 0.2), new Vector3(1.2, -0.3, -0.1), new Vector3(0.1, 1, 0.4),
+                transform);
+    }
+
+    @Override
+    protected ReferenceShape reference() {
+        return ReferenceShapes.triangle(new double[] {-1, -0.5, 0.2}, new double[] {1.2, -0.3, -0.1},
+                new double[] {0.1, 1, 0.4});
+    }
+}
