@@ -98,6 +98,33 @@
           <useModulePath>false</useModulePath>
         </configuration>
       </plugin>
+      <plugin>
+        <!--
+          The grading contract, rayo.geometry.contract from src/test/java, published beside the
+          library as rayo-VERSION-tests.jar (classifier "tests", type test-jar), so that another
+          project can run it against its own Primitive: see "Grading a student's primitive" in
+          the README. Only the contract goes in, not rayo's own tests.
+        -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-jar-plugin</artifactId>
+        <executions>
+          <execution>
+            <id>grading-contract</id>
+            <goals>
+              <goal>test-jar</goal>
+            </goals>
+            <configuration>
+              <includes>
+                <include>rayo/geometry/contract/**</include>
+              </includes>
+              <excludes>
+                <exclude>**/*Test.class</exclude>
+                <exclude>**/*Test$*.class</exclude>
+              </excludes>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
     </plugins>
   </build>
 
