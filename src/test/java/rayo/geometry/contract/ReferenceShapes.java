@@ -162,17 +162,30 @@ public final class ReferenceShapes {
                 new double[] {-sx / 2, -sy / 2, -sz / 2}, new double[] {sx / 2, sy / 2, sz / 2});
     }
 
-    /** The axis-aligned box {@code [min, max]}, as {@code new AABB(min, max)}. */
+    /**
+     * The axis-aligned box {@code [min, max]}, as {@code new AABB(min, max)}. It may be flat on
+     * one axis ({@code min = max} there, a rectangle), as bounds often are; a flat box has no
+     * outside, so both normals of its plane are accepted.
+     */
     public static ReferenceShape aabb(double[] min, double[] max) {
         return boxBetween("aabb(" + Arrays.toString(min) + " .. " + Arrays.toString(max) + ")", min, max);
     }
 
     private static ReferenceShape boxBetween(String name, double[] min, double[] max) {
         double[] c = new double[3], h = new double[3];
+        int flat = 0;
         for (int i = 0; i < 3; i++) {
-            positive("box size", max[i] - min[i]);
+            if (max[i] == min[i]) {
+                flat++;
+            } else {
+                positive("box size", max[i] - min[i]);
+            }
             c[i] = 0.5 * (min[i] + max[i]);
             h[i] = 0.5 * (max[i] - min[i]);
+        }
+        if (flat > 1) {
+            throw new IllegalArgumentException("a box may be flat on one axis at most, but is " + Arrays.toString(min)
+                    + " .. " + Arrays.toString(max));
         }
         return new ReferenceShape(name, min, max) {
             @Override
@@ -184,7 +197,10 @@ public final class ReferenceShapes {
                 return Math.abs(outside + inside);
             }
 
-            /** The face {@code ±e_a} for every face plane within {@code radius} whose face is too. */
+            /**
+             * The face {@code ±e_a} for every face plane within {@code radius} whose face is
+             * too; both, on the axis where the box is flat.
+             */
             @Override
             public void normals(double x, double y, double z, double radius, List<double[]> out) {
                 double[] p = {x - c[0], y - c[1], z - c[2]};
@@ -192,9 +208,13 @@ public final class ReferenceShapes {
                     int b = (a + 1) % 3, d = (a + 2) % 3;
                     if (Math.abs(Math.abs(p[a]) - h[a]) <= radius && Math.abs(p[b]) <= h[b] + radius
                             && Math.abs(p[d]) <= h[d] + radius) {
-                        double[] n = new double[3];
-                        n[a] = p[a] >= 0 ? 1 : -1;
-                        out.add(n);
+                        for (int sign = -1; sign <= 1; sign += 2) {
+                            if (h[a] == 0 || sign == (p[a] >= 0 ? 1 : -1)) {
+                                double[] n = new double[3];
+                                n[a] = sign;
+                                out.add(n);
+                            }
+                        }
                     }
                 }
             }
