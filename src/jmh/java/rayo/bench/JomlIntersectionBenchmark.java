@@ -51,9 +51,11 @@ import rayo.math.Vector3;
  * on every ray: hit or miss, and {@code t} to 1e-9.
  *
  * <p>What each does beyond the other: rayo's sphere solves the quadratic in the stable
- * form of Haines et al. for any direction length (three divisions), and returns the exit
- * when the origin is inside; JOML's assumes a unit direction (no division) and returns both
- * roots. rayo's plane is two-sided; JOML's is one-sided ({@code n·d < ε}), so the plane sets
+ * form of Haines et al. for any direction length (a square root and one division per hit,
+ * nothing more per miss than the discriminant), and returns the exit when the origin is
+ * inside; JOML's assumes a unit direction and uses the textbook discriminant
+ * {@code |L|² − (L·d)²}, which cancels for distant origins (a square root per hit, no
+ * division), and returns both roots. rayo's plane is two-sided; JOML's is one-sided ({@code n·d < ε}), so the plane sets
  * start on the normal's side, where they agree. rayo's triangle and box checks
  * {@code 0 < t ≤ t_max}; JOML's triangle returns a negative {@code t} for a triangle behind
  * the origin (the consumer here tests {@code t ≥ 0}).

@@ -10,13 +10,16 @@ import rayo.math.Vector3;
  * {@code A·t² + B·t + C = 0} with {@code A = d·d}, {@code B = 2(o·d)},
  * {@code C = o·o − r²}. It is solved in the stable form of Haines et al. ("Precision
  * Improvements for Ray/Sphere Intersection", Ray Tracing Gems, 2019): the discriminant
- * {@code B² − 4AC} is computed as {@code 4A·(r² − |f|²)}, with {@code f = o − (o·d/A)·d} the
- * vector from the centre to the closest point of the line, which does not cancel
- * catastrophically when the ray starts far away; and the two roots as
- * {@code t₀ = C/q}, {@code t₁ = q/A} with {@code q = −(B/2 + sign(B)·√(A·(r² − |f|²)))}, which
- * avoids subtracting nearly equal numbers. A negative discriminant means no real root: the
- * line misses. A zero discriminant is a tangent (grazing) ray, which hits at its one point.
- * A ray that starts inside ({@code t₀ ≤ 0 < t₁}) hits where it leaves.
+ * {@code B² − 4AC} is computed as {@code 4A·(r² − |f|²)}, with {@code |f|} the distance from
+ * the centre to the line, which does not cancel catastrophically when the ray starts far
+ * away. Haines et al. take {@code f = o − (o·d/A)·d}; here {@code A·|f|² = |o × d|²}
+ * (Lagrange's identity), so the quarter discriminant is {@code A·r² − |o × d|²}, with the
+ * same rounding error and no division. The two roots are {@code t₀ = C/q} and
+ * {@code t₁ = q/A} with {@code q = −(B/2 + sign(B)·√(A·r² − |o × d|²))}, which avoids
+ * subtracting nearly equal numbers; {@code |t₀| ≤ |t₁|}, and only the root that is returned
+ * is divided out. A negative discriminant means no real root: the line misses. A zero
+ * discriminant is a tangent (grazing) ray, which hits at its one point. A ray that starts
+ * inside ({@code t₀ ≤ 0 < t₁}) hits where it leaves.
  *
  * <p>Normal: the point itself over the radius, {@code p/r}, outward. UV: spherical, with the
  * local Z axis as the pole: {@code u = φ/2π} with {@code φ = atan2(y, x) ∈ [0, 2π)},
@@ -54,22 +57,27 @@ public final class Sphere extends Primitive {
             double maxDistance) {
         double a = dx * dx + dy * dy + dz * dz;
         double halfB = ox * dx + oy * dy + oz * dz;
-        double k = halfB / a;
-        double fx = ox - k * dx, fy = oy - k * dy, fz = oz - k * dz;
-        double delta = radiusSquared - (fx * fx + fy * fy + fz * fz);
-        if (delta < 0) {
+        double cx = oy * dz - oz * dy, cy = oz * dx - ox * dz, cz = ox * dy - oy * dx; // o × d
+        double quarterDiscriminant = a * radiusSquared - (cx * cx + cy * cy + cz * cz); // A·(r² − |f|²)
+        if (quarterDiscriminant < 0) {
             return Double.POSITIVE_INFINITY;
         }
         double c = ox * ox + oy * oy + oz * oz - radiusSquared;
-        double q = -(halfB + Math.copySign(Math.sqrt(a * delta), halfB));
-        if (q == 0) {
-            return Double.POSITIVE_INFINITY; // the origin is the tangent point itself: t = 0
+        double q = -(halfB + Math.copySign(Math.sqrt(quarterDiscriminant), halfB));
+        // The roots t₀ = c/q and t₁ = q/a: t₁ has the sign of q, and t₀ the sign of c·q.
+        double t;
+        if (c > 0) { // outside: both roots have the sign of q, and t₀ is the near one
+            if (!(q > 0)) {
+                return Double.POSITIVE_INFINITY; // the sphere is behind the ray
+            }
+            t = c / q;
+        } else if (q > 0) { // inside (or on the surface): the roots have opposite signs
+            t = q / a;
+        } else if (q < 0) {
+            t = c / q;
+        } else {
+            return Double.POSITIVE_INFINITY; // q = 0: the origin is the tangent point itself, t = 0
         }
-        double t0 = c / q;
-        double t1 = q / a;
-        double near = Math.min(t0, t1);
-        double far = Math.max(t0, t1);
-        double t = near > 0 ? near : far;
         return t > 0 && t <= maxDistance ? t : Double.POSITIVE_INFINITY;
     }
 
