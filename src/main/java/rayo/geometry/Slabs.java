@@ -45,13 +45,31 @@ final class Slabs {
 
     /**
      * The nearest {@code t} in {@code (0, maxDistance]} where the ray meets the closed box's
-     * surface: the entry from outside, the exit from inside; {@code +∞} if none.
+     * surface: the entry from outside, the exit from inside; {@code +∞} if none. The same
+     * interval as {@link #entry} and {@link #exit} (NaN slabs skipped), built one axis at a
+     * time as in Williams et al.'s paper, which stops as soon as it is empty: after the x and
+     * y slabs a ray that misses most often needs no z.
      */
     static double hitDistance(double minX, double minY, double minZ, double maxX, double maxY, double maxZ,
             double ox, double oy, double oz, double ix, double iy, double iz, double maxDistance) {
-        double entry = entry(minX, minY, minZ, maxX, maxY, maxZ, ox, oy, oz, ix, iy, iz);
-        double exit = exit(minX, minY, minZ, maxX, maxY, maxZ, ox, oy, oz, ix, iy, iz);
-        if (!(entry <= exit)) {
+        double entry = Double.NEGATIVE_INFINITY;
+        double exit = Double.POSITIVE_INFINITY;
+        double near = ((ix >= 0 ? minX : maxX) - ox) * ix;
+        double far = ((ix >= 0 ? maxX : minX) - ox) * ix;
+        if (near > entry) entry = near;
+        if (far < exit) exit = far;
+        near = ((iy >= 0 ? minY : maxY) - oy) * iy;
+        far = ((iy >= 0 ? maxY : minY) - oy) * iy;
+        if (near > entry) entry = near;
+        if (far < exit) exit = far;
+        if (entry > exit) {
+            return Double.POSITIVE_INFINITY;
+        }
+        near = ((iz >= 0 ? minZ : maxZ) - oz) * iz;
+        far = ((iz >= 0 ? maxZ : minZ) - oz) * iz;
+        if (near > entry) entry = near;
+        if (far < exit) exit = far;
+        if (entry > exit) {
             return Double.POSITIVE_INFINITY;
         }
         double t = entry > 0 ? entry : exit;
