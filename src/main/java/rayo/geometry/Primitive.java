@@ -15,7 +15,9 @@ import rayo.math.Vector3;
  *   <li>moves the world ray into local space with the precomputed inverse,
  *       {@code o' = M⁻¹·o}, {@code d' = M⁻¹·d}, <em>without renormalising</em> {@code d'},
  *       so that {@code o' + t·d'} is the local image of {@code o + t·d} and one {@code t}
- *       serves both spaces;</li>
+ *       serves both spaces (the identity leaves the ray as it is, and a pure translation
+ *       by {@code c}, as a sphere placed at a centre has, only subtracts: {@code o' = o − c},
+ *       {@code d' = d});</li>
  *   <li>intersects there;</li>
  *   <li>brings the result back: the point from {@code t} on the world ray, the normal by
  *       the inverse transpose {@code (M⁻¹)ᵀ·n} (which keeps it perpendicular to the surface
@@ -35,6 +37,8 @@ public abstract class Primitive {
     private final Transform transform;
     /** Whether the transform is the identity, so rays go to local space as they are. */
     private final boolean identity;
+    /** Whether it is a pure translation, so rays go to local space by {@code o' = o − t}, {@code d' = d}. */
+    private final boolean translation;
     // The world-to-local matrix M⁻¹, top three rows (the bottom row of an affine matrix is 0 0 0 1).
     private final double i00, i01, i02, i03, i10, i11, i12, i13, i20, i21, i22, i23;
     private AABB worldBounds;
@@ -51,6 +55,8 @@ public abstract class Primitive {
         i10 = inv[4]; i11 = inv[5]; i12 = inv[6]; i13 = inv[7];
         i20 = inv[8]; i21 = inv[9]; i22 = inv[10]; i23 = inv[11];
         identity = transform.equals(Transform.identity());
+        translation = !identity && i00 == 1 && i01 == 0 && i02 == 0 && i10 == 0 && i11 == 1 && i12 == 0
+                && i20 == 0 && i21 == 0 && i22 == 1;
     }
 
     /** The transform from local to world space. */
@@ -100,6 +106,9 @@ public abstract class Primitive {
     final double hitDistance(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance) {
         if (identity) {
             return localHitDistance(ox, oy, oz, dx, dy, dz, maxDistance);
+        }
+        if (translation) {
+            return localHitDistance(ox + i03, oy + i13, oz + i23, dx, dy, dz, maxDistance);
         }
         return localHitDistance(
                 i00 * ox + i01 * oy + i02 * oz + i03,
@@ -164,6 +173,9 @@ public abstract class Primitive {
         }
         double ox = worldRay.ox, oy = worldRay.oy, oz = worldRay.oz;
         double dx = worldRay.dx, dy = worldRay.dy, dz = worldRay.dz;
+        if (translation) {
+            return new Ray(ox + i03, oy + i13, oz + i23, dx, dy, dz, worldRay.maxDistance);
+        }
         return new Ray(
                 i00 * ox + i01 * oy + i02 * oz + i03,
                 i10 * ox + i11 * oy + i12 * oz + i13,
