@@ -126,12 +126,9 @@ public final class Cylinder extends Primitive {
                 return capHit(t, x, y, -1);
             }
         }
-        double phi = Math.atan2(y, x);
-        if (phi < 0) {
-            phi += 2 * Math.PI;
-        }
+        double u = Shapes.azimuthFraction(x, y);
         double v = Math.min(1, Math.max(0, (z + halfHeight) / height));
-        return new CollisionData(this, t, new Vector3(x, y, 0), new Vector3(-y, x, 0), phi / (2 * Math.PI), v);
+        return new CollisionData(this, t, new Vector3(x, y, 0), new Vector3(-y, x, 0), u, v);
     }
 
     private CollisionData capHit(double t, double x, double y, double side) {

@@ -42,12 +42,9 @@ public final class Disc extends Primitive {
     @Override
     protected double localHitDistance(double ox, double oy, double oz, double dx, double dy, double dz,
             double maxDistance) {
-        if (dz == 0) {
-            return Double.POSITIVE_INFINITY;
-        }
-        double t = -oz / dz;
-        if (!(t > 0 && t <= maxDistance)) {
-            return Double.POSITIVE_INFINITY;
+        double t = Shapes.crossingOfPlaneZ0(oz, dz, maxDistance);
+        if (t == Double.POSITIVE_INFINITY) {
+            return t;
         }
         double x = ox + t * dx, y = oy + t * dy;
         return x * x + y * y <= radiusSquared ? t : Double.POSITIVE_INFINITY;

@@ -23,4 +23,23 @@ final class Shapes {
         }
         return v;
     }
+
+    /**
+     * Where the ray {@code o + t·d} crosses the local plane {@code z = 0}: {@code t = −o_z/d_z}
+     * when that lies in {@code (0, maxDistance]}, otherwise {@code +∞}; a ray parallel to the
+     * plane ({@code d_z = 0}) never crosses it. Shared by the flat shapes.
+     */
+    static double crossingOfPlaneZ0(double oz, double dz, double maxDistance) {
+        if (dz == 0) {
+            return Double.POSITIVE_INFINITY;
+        }
+        double t = -oz / dz;
+        return t > 0 && t <= maxDistance ? t : Double.POSITIVE_INFINITY;
+    }
+
+    /** The azimuth {@code φ = atan2(y, x)} as a fraction of a turn, {@code φ/2π ∈ [0, 1)}: the u of round shapes. */
+    static double azimuthFraction(double x, double y) {
+        double phi = Math.atan2(y, x);
+        return (phi < 0 ? phi + 2 * Math.PI : phi) / (2 * Math.PI);
+    }
 }

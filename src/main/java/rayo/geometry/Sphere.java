@@ -88,14 +88,11 @@ public final class Sphere extends Primitive {
             return CollisionData.noCollision();
         }
         double x = ray.ox + t * ray.dx, y = ray.oy + t * ray.dy, z = ray.oz + t * ray.dz;
-        double phi = Math.atan2(y, x);
-        if (phi < 0) {
-            phi += 2 * Math.PI;
-        }
+        double u = Shapes.azimuthFraction(x, y);
         double len = Math.sqrt(x * x + y * y + z * z);
         double theta = Math.acos(Math.max(-1, Math.min(1, z / len)));
         return new CollisionData(this, t, new Vector3(x, y, z), new Vector3(-y, x, 0),
-                phi / (2 * Math.PI), theta / Math.PI);
+                u, theta / Math.PI);
     }
 
     @Override
