@@ -110,14 +110,8 @@ public abstract class Primitive {
         if (translation) {
             return localHitDistance(ox + i03, oy + i13, oz + i23, dx, dy, dz, maxDistance);
         }
-        return localHitDistance(
-                i00 * ox + i01 * oy + i02 * oz + i03,
-                i10 * ox + i11 * oy + i12 * oz + i13,
-                i20 * ox + i21 * oy + i22 * oz + i23,
-                i00 * dx + i01 * dy + i02 * dz,
-                i10 * dx + i11 * dy + i12 * dz,
-                i20 * dx + i21 * dy + i22 * dz,
-                maxDistance);
+        return localHitDistance(pointX(ox, oy, oz), pointY(ox, oy, oz), pointZ(ox, oy, oz),
+                directionX(dx, dy, dz), directionY(dx, dy, dz), directionZ(dx, dy, dz), maxDistance);
     }
 
     /**
@@ -176,14 +170,33 @@ public abstract class Primitive {
         if (translation) {
             return new Ray(ox + i03, oy + i13, oz + i23, dx, dy, dz, worldRay.maxDistance);
         }
-        return new Ray(
-                i00 * ox + i01 * oy + i02 * oz + i03,
-                i10 * ox + i11 * oy + i12 * oz + i13,
-                i20 * ox + i21 * oy + i22 * oz + i23,
-                i00 * dx + i01 * dy + i02 * dz,
-                i10 * dx + i11 * dy + i12 * dz,
-                i20 * dx + i21 * dy + i22 * dz,
-                worldRay.maxDistance);
+        return new Ray(pointX(ox, oy, oz), pointY(ox, oy, oz), pointZ(ox, oy, oz),
+                directionX(dx, dy, dz), directionY(dx, dy, dz), directionZ(dx, dy, dz), worldRay.maxDistance);
+    }
+
+    // The rows of M⁻¹ applied to a point (w = 1) and to a direction (w = 0); small enough to inline.
+    private double pointX(double x, double y, double z) {
+        return i00 * x + i01 * y + i02 * z + i03;
+    }
+
+    private double pointY(double x, double y, double z) {
+        return i10 * x + i11 * y + i12 * z + i13;
+    }
+
+    private double pointZ(double x, double y, double z) {
+        return i20 * x + i21 * y + i22 * z + i23;
+    }
+
+    private double directionX(double x, double y, double z) {
+        return i00 * x + i01 * y + i02 * z;
+    }
+
+    private double directionY(double x, double y, double z) {
+        return i10 * x + i11 * y + i12 * z;
+    }
+
+    private double directionZ(double x, double y, double z) {
+        return i20 * x + i21 * y + i22 * z;
     }
 
     @Override
