@@ -8,4 +8,5 @@
 module rayo {
     exports rayo.math;
     exports rayo.geometry;
+    exports rayo.scene;
 }

@@ -45,6 +45,7 @@ public final class CollisionData implements Comparable<CollisionData> {
     private final int triangleIndex;
     private final double b1;
     private final double b2;
+    private final int objectIndex;
 
     private CollisionData() {
         this.primitive = null;
@@ -59,6 +60,7 @@ public final class CollisionData implements Comparable<CollisionData> {
         this.triangleIndex = -1;
         this.b1 = 0;
         this.b2 = 0;
+        this.objectIndex = -1;
     }
 
     /**
@@ -112,6 +114,23 @@ public final class CollisionData implements Comparable<CollisionData> {
         this.triangleIndex = triangleIndex;
         this.b1 = b1;
         this.b2 = b2;
+        this.objectIndex = -1;
+    }
+
+    private CollisionData(CollisionData hit, int objectIndex) {
+        this.primitive = hit.primitive;
+        this.t = hit.t;
+        this.point = hit.point;
+        this.normal = hit.normal;
+        this.geometricNormal = hit.geometricNormal;
+        this.tangent = hit.tangent;
+        this.u = hit.u;
+        this.v = hit.v;
+        this.frontFace = hit.frontFace;
+        this.triangleIndex = hit.triangleIndex;
+        this.b1 = hit.b1;
+        this.b2 = hit.b2;
+        this.objectIndex = objectIndex;
     }
 
     /** The miss: {@code isHit()} is false and {@code getT()} is {@code +∞}. */
@@ -217,6 +236,37 @@ public final class CollisionData implements Comparable<CollisionData> {
         return triangle().triangleIndex;
     }
 
+    /**
+     * This hit labelled with the index of the scene object it belongs to: what a scene
+     * ({@code rayo.scene.Scene}) returns. A miss stays the miss.
+     *
+     * @throws IllegalArgumentException if {@code objectIndex} is negative
+     */
+    public CollisionData withObjectIndex(int objectIndex) {
+        if (objectIndex < 0) {
+            throw new IllegalArgumentException("an object index is 0 or more, not " + objectIndex);
+        }
+        return isHit() ? new CollisionData(this, objectIndex) : this;
+    }
+
+    /**
+     * The index of the scene object hit, in the order the objects were added to the scene
+     * (file order for a loaded scene).
+     *
+     * @throws IllegalStateException on a miss, or on a hit that did not come from a scene
+     */
+    public int getObjectIndex() {
+        if (hit().objectIndex < 0) {
+            throw new IllegalStateException("this hit did not come from a scene, so it has no object index");
+        }
+        return objectIndex;
+    }
+
+    /** Whether this hit carries a scene object index ({@link #getObjectIndex()}). */
+    public boolean hasObjectIndex() {
+        return objectIndex >= 0;
+    }
+
     /** Whether this hit carries barycentric coordinates (it is a triangle or mesh hit). */
     public boolean hasBarycentrics() {
         return triangleIndex >= 0;
@@ -242,8 +292,9 @@ public final class CollisionData implements Comparable<CollisionData> {
 
     private CollisionData atPoint(Ray ray, Vector3 n, Vector3 ng, Vector3 tan) {
         boolean front = ng.x() * ray.dx + ng.y() * ray.dy + ng.z() * ray.dz <= 0;
-        return new CollisionData(primitive, t, ray.pointAt(t), n, ng == n ? null : ng, tan, u, v, front,
-                triangleIndex, b1, b2);
+        CollisionData placed = new CollisionData(primitive, t, ray.pointAt(t), n, ng == n ? null : ng, tan, u, v,
+                front, triangleIndex, b1, b2);
+        return objectIndex < 0 ? placed : new CollisionData(placed, objectIndex);
     }
 
     /**
@@ -300,6 +351,7 @@ public final class CollisionData implements Comparable<CollisionData> {
         }
         return "CollisionData[primitive=" + primitive.getClass().getSimpleName() + ", t=" + t
                 + ", point=" + point + ", normal=" + normal + ", tangent=" + tangent
-                + ", uv=(" + u + ", " + v + ")" + (frontFace ? "" : ", back face") + "]";
+                + ", uv=(" + u + ", " + v + ")" + (frontFace ? "" : ", back face")
+                + (objectIndex < 0 ? "" : ", object=" + objectIndex) + "]";
     }
 }

@@ -1,0 +1,195 @@
+package rayo.scene;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import java.util.Optional;
+import rayo.geometry.AABB;
+import rayo.geometry.CollisionData;
+import rayo.geometry.Mesh;
+import rayo.geometry.Primitive;
+import rayo.geometry.Ray;
+import rayo.geometry.Visibility;
+import rayo.math.Vector3;
+
+/**
+ * A scene: objects, and optionally a camera and lights for the renderer. Answers the two
+ * queries of the lecture: the closest hit of a ray ({@link #intersect(Ray)}) and the
+ * visibility function {@code V(x, y)} ({@link #visible(Vector3, Vector3)}).
+ *
+ * <p>Immutable once built, and safe to query from many threads at once.
+ */
+public final class Scene {
+
+    private final SceneObject[] objects;
+    private final Camera camera;
+    private final List<PointLight> lights;
+
+    private Scene(Builder builder) {
+        this.objects = builder.objects.toArray(new SceneObject[0]);
+        this.camera = builder.camera;
+        this.lights = List.copyOf(builder.lights);
+    }
+
+    /** A builder for a scene made in code. */
+    public static Builder builder() {
+        return new Builder();
+    }
+
+    /**
+     * The closest hit of {@code ray} in the scene ({@code 0 < t ≤ t_max}), labelled with the
+     * object's index ({@link CollisionData#getObjectIndex()}), or
+     * {@link CollisionData#noCollision()}.
+     */
+    public CollisionData intersect(Ray ray) {
+        Objects.requireNonNull(ray, "ray");
+        double best = ray.getMaxDistance();
+        int bestObject = -1;
+        for (int i = 0; i < objects.length; i++) {
+            double t = objects[i].primitive().hitDistance(ray.withMaxDistance(best));
+            if (t <= best) {
+                best = t;
+                bestObject = i;
+            }
+        }
+        if (bestObject < 0) {
+            return CollisionData.noCollision();
+        }
+        return objects[bestObject].primitive().checkCollision(ray.withMaxDistance(best)).withObjectIndex(bestObject);
+    }
+
+    /** The {@code t} of the closest hit of {@code ray}, or {@code +∞}: {@code intersect(ray).getT()}. */
+    public double hitDistance(Ray ray) {
+        return intersect(ray).getT();
+    }
+
+    /** Whether anything lies on {@code ray} at {@code 0 < t ≤ t_max}: the any-hit (shadow) query. */
+    public boolean intersects(Ray ray) {
+        Objects.requireNonNull(ray, "ray");
+        for (SceneObject object : objects) {
+            if (object.primitive().intersects(ray)) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * The lecture's visibility function {@code V(x, y)}: whether nothing of the scene blocks
+     * the open segment between {@code x} and {@code y} (shortened at both ends as
+     * {@link Visibility} explains).
+     */
+    public boolean visible(Vector3 x, Vector3 y) {
+        Ray shadow = Visibility.shadowRay(x, y);
+        return shadow == null || !intersects(shadow);
+    }
+
+    /**
+     * How much work the closest-hit query of {@code ray} does: bounding boxes tested plus
+     * primitives (objects and triangles) tested. The renderer's heat map shows it per pixel.
+     */
+    public int traversalCost(Ray ray) {
+        return objects.length;
+    }
+
+    /** The number of objects. */
+    public int getObjectCount() {
+        return objects.length;
+    }
+
+    /** Object {@code index}, in the order the objects were added (file order for a loaded scene). */
+    public SceneObject getObject(int index) {
+        if (index < 0 || index >= objects.length) {
+            throw new IndexOutOfBoundsException("object " + index + " of 0.." + (objects.length - 1));
+        }
+        return objects[index];
+    }
+
+    /** The objects, in order. */
+    public List<SceneObject> getObjects() {
+        return List.of(objects);
+    }
+
+    /** The camera, if the scene has one. */
+    public Optional<Camera> getCamera() {
+        return Optional.ofNullable(camera);
+    }
+
+    /** The lights, in order (possibly none). */
+    public List<PointLight> getLights() {
+        return lights;
+    }
+
+    /** The number of triangles in the scene's meshes, each instance counted. */
+    public long getTriangleCount() {
+        long count = 0;
+        for (SceneObject object : objects) {
+            if (object.primitive() instanceof Mesh mesh) {
+                count += mesh.getTriangleCount();
+            }
+        }
+        return count;
+    }
+
+    /** The world box around every bounded object (planes left out); null for a scene of planes only or none. */
+    public AABB getBounds() {
+        AABB bounds = null;
+        for (SceneObject object : objects) {
+            AABB b = object.primitive().getWorldBounds();
+            if (b.isBounded()) {
+                bounds = bounds == null ? b : bounds.union(b);
+            }
+        }
+        return bounds;
+    }
+
+    @Override
+    public String toString() {
+        return "Scene[" + objects.length + " objects, " + getTriangleCount() + " triangles, " + lights.size()
+                + " lights]";
+    }
+
+    /** Collects objects, camera and lights, then {@link #build()}s an immutable scene. */
+    public static final class Builder {
+
+        private final List<SceneObject> objects = new ArrayList<>();
+        private final List<PointLight> lights = new ArrayList<>();
+        private Camera camera;
+
+        private Builder() {
+        }
+
+        /** Adds {@code primitive} as the next object, named "object N", in the default colour. */
+        public Builder add(Primitive primitive) {
+            return add(new SceneObject("object " + objects.size(), primitive, SceneObject.DEFAULT_COLOR));
+        }
+
+        /** Adds {@code primitive} as the next object with the given name and colour. */
+        public Builder add(String name, Primitive primitive, Vector3 color) {
+            return add(new SceneObject(name, primitive, color));
+        }
+
+        /** Adds {@code object} as the next object. */
+        public Builder add(SceneObject object) {
+            objects.add(Objects.requireNonNull(object, "object"));
+            return this;
+        }
+
+        /** Sets the camera. */
+        public Builder camera(Camera camera) {
+            this.camera = Objects.requireNonNull(camera, "camera");
+            return this;
+        }
+
+        /** Adds a light. */
+        public Builder light(PointLight light) {
+            lights.add(Objects.requireNonNull(light, "light"));
+            return this;
+        }
+
+        /** The scene of everything added so far; the builder may go on being used. */
+        public Scene build() {
+            return new Scene(this);
+        }
+    }
+}
