@@ -105,6 +105,31 @@ public final class Mesh extends Primitive {
         this.bounds = new AABB(x0, y0, z0, x1, y1, z1);
     }
 
+    private Mesh(Mesh shared, Transform transform) {
+        super(transform);
+        this.positions = shared.positions;
+        this.triangles = shared.triangles;
+        this.normals = shared.normals;
+        this.uvs = shared.uvs;
+        this.degenerate = shared.degenerate;
+        this.degenerateCount = shared.degenerateCount;
+        this.bounds = shared.bounds;
+    }
+
+    /**
+     * An instance of this mesh placed by {@code transform} (local to world) instead of this
+     * mesh's own transform. The instance shares this mesh's arrays and acceleration
+     * structure, so many instances of one mesh cost one mesh's memory.
+     */
+    public Mesh withTransform(Transform transform) {
+        return new Mesh(this, transform);
+    }
+
+    /** Whether {@code other} shares this mesh's triangles (it is this mesh or an instance of it). */
+    public boolean sharesGeometryWith(Mesh other) {
+        return other.triangles == triangles;
+    }
+
     /** The number of triangles. */
     public int getTriangleCount() {
         return triangles.length / 3;
