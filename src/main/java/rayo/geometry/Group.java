@@ -95,6 +95,17 @@ public final class Group extends Primitive {
         return hit ? best : Double.POSITIVE_INFINITY;
     }
 
+    @Override
+    protected boolean localIntersects(double ox, double oy, double oz, double dx, double dy, double dz,
+            double maxDistance) {
+        for (Primitive child : children) {
+            if (child.intersects(ox, oy, oz, dx, dy, dz, maxDistance)) {
+                return true;
+            }
+        }
+        return false;
+    }
+
     /** The union of the children's bounds, in the group's space. */
     @Override
     public AABB getLocalBounds() {

@@ -10,11 +10,13 @@ import rayo.math.Vector3;
  * ({@code x, y, z} per vertex) and UVs ({@code u, v} per vertex), and a triangle array of
  * three vertex indices per triangle. No {@link Triangle} object is built per triangle.
  *
- * <p>A ray is tested first against the mesh's precomputed {@link AABB} ("para acelerar el
- * cálculo de la intersección, se suele precalcular un AABB"), then against every triangle
- * by Möller–Trumbore, keeping the nearest; nothing is allocated per triangle. (For large
- * meshes a bounding volume hierarchy replaces the linear scan.) A hit reports the triangle's
- * index in the array ({@link CollisionData#getTriangleIndex()}) and its barycentrics.
+ * <p>"Para acelerar el cálculo de la intersección" the triangles are kept in a bounding
+ * volume hierarchy ({@link Bvh}, built once by {@link BvhBuilder} with the binned surface
+ * area heuristic, in the mesh's local space). A ray walks it front to back and tests by
+ * Möller–Trumbore only the triangles of the leaves it reaches before the nearest hit so far;
+ * nothing is allocated per node or per triangle. {@link #withTransform} makes instances that
+ * share the arrays and the hierarchy. A hit reports the triangle's index in the array
+ * ({@link CollisionData#getTriangleIndex()}) and its barycentrics.
  *
  * <p>Shading: with normals, the interpolated vertex normal; without, the flat geometric
  * normal of the triangle ({@code e₁ × e₂}, counter-clockwise outward). UV: interpolated from
@@ -22,7 +24,8 @@ import rayo.math.Vector3;
  * triangle hit. Tangent: {@code ∂p/∂u} of the triangle's UV layout, or its first edge.
  *
  * <p>Degenerate triangles (collinear vertices, repeated indices), which real files contain,
- * are accepted and never hit; {@link #isDegenerate(int)} tells which they are.
+ * are accepted and never hit (they are left out of the hierarchy); {@link #isDegenerate(int)}
+ * tells which they are.
  */
 public final class Mesh extends Primitive {
 
@@ -33,6 +36,8 @@ public final class Mesh extends Primitive {
     private final long[] degenerate;
     private final int degenerateCount;
     private final AABB bounds;
+    /** The hierarchy over the non-degenerate triangles, null when there are none. */
+    private final Bvh bvh;
 
     /** A mesh of positions and triangles only (flat normals, barycentric UVs), without transform. */
     public Mesh(double[] positions, int[] triangles) {
@@ -103,6 +108,27 @@ public final class Mesh extends Primitive {
             x1 = Math.max(x1, positions[v]); y1 = Math.max(y1, positions[v + 1]); z1 = Math.max(z1, positions[v + 2]);
         }
         this.bounds = new AABB(x0, y0, z0, x1, y1, z1);
+        this.bvh = buildBvh();
+    }
+
+    /** The BVH over the triangles that can be hit, from their vertex boxes. */
+    private Bvh buildBvh() {
+        int count = getTriangleCount();
+        int[] ids = new int[count - degenerateCount];
+        double[] boxes = new double[6 * count];
+        double[] p = positions;
+        for (int tri = 0, k = 0; tri < count; tri++) {
+            if ((degenerate[tri >>> 6] & (1L << tri)) != 0) {
+                continue;
+            }
+            ids[k++] = tri;
+            int a = 3 * triangles[3 * tri], b = 3 * triangles[3 * tri + 1], c = 3 * triangles[3 * tri + 2];
+            for (int axis = 0; axis < 3; axis++) {
+                boxes[6 * tri + axis] = Math.min(p[a + axis], Math.min(p[b + axis], p[c + axis]));
+                boxes[6 * tri + 3 + axis] = Math.max(p[a + axis], Math.max(p[b + axis], p[c + axis]));
+            }
+        }
+        return ids.length == 0 ? null : BvhBuilder.build(boxes, ids);
     }
 
     private Mesh(Mesh shared, Transform transform) {
@@ -114,6 +140,7 @@ public final class Mesh extends Primitive {
         this.degenerate = shared.degenerate;
         this.degenerateCount = shared.degenerateCount;
         this.bounds = shared.bounds;
+        this.bvh = shared.bvh;
     }
 
     /**
@@ -128,6 +155,11 @@ public final class Mesh extends Primitive {
     /** Whether {@code other} shares this mesh's triangles (it is this mesh or an instance of it). */
     public boolean sharesGeometryWith(Mesh other) {
         return other.triangles == triangles;
+    }
+
+    /** The triangle hierarchy (null when every triangle is degenerate); for tests and benchmarks in this package. */
+    Bvh bvh() {
+        return bvh;
     }
 
     /** The number of triangles. */
@@ -181,34 +213,90 @@ public final class Mesh extends Primitive {
     @Override
     protected double localHitDistance(double ox, double oy, double oz, double dx, double dy, double dz,
             double maxDistance) {
-        return nearest(ox, oy, oz, dx, dy, dz, maxDistance, null);
+        return traverse(ox, oy, oz, dx, dy, dz, maxDistance, false, null, null);
+    }
+
+    @Override
+    protected boolean localIntersects(double ox, double oy, double oz, double dx, double dy, double dz,
+            double maxDistance) {
+        return traverse(ox, oy, oz, dx, dy, dz, maxDistance, true, null, null) != Double.POSITIVE_INFINITY;
     }
 
     /**
-     * The nearest triangle hit: returns {@code t} (or {@code +∞}) and, when {@code hit} is not
-     * null, writes {@code b₁, b₂} and the triangle index there.
+     * The work of the closest-hit query of {@code worldRay}: boxes tested plus triangles
+     * tested, as the renderer's cost heat map counts it.
      */
-    private double nearest(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance,
-            double[] hit) {
-        if (Slabs.misses(bounds.minX, bounds.minY, bounds.minZ, bounds.maxX, bounds.maxY, bounds.maxZ,
-                ox, oy, oz, 1 / dx, 1 / dy, 1 / dz, maxDistance)) {
+    public int traversalCost(Ray worldRay) {
+        Ray local = toLocal(worldRay);
+        int[] cost = new int[1];
+        traverse(local.ox, local.oy, local.oz, local.dx, local.dy, local.dz, local.maxDistance, false, null, cost);
+        return cost[0];
+    }
+
+    /**
+     * Walks the mesh's BVH for the ray {@code o + t·d} (local space), front to back: at an
+     * inner node the child on the ray's side of the split plane first, and a node is
+     * entered only if its box is reached before the nearest hit so far. Returns the nearest
+     * {@code t ≤ maxDistance} or {@code +∞}; with {@code anyHit}, the first hit found. When
+     * {@code hit} is not null it receives {@code b₁, b₂} and the triangle index; when
+     * {@code cost} is not null, {@code cost[0]} counts boxes and triangles tested.
+     * Allocates only the stack of {@code depth + 1} ints.
+     */
+    private double traverse(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance,
+            boolean anyHit, double[] hit, int[] cost) {
+        Bvh tree = bvh;
+        if (tree == null) {
             return Double.POSITIVE_INFINITY;
         }
-        double best = maxDistance;
-        int bestTriangle = -1;
+        double ix = 1 / dx, iy = 1 / dy, iz = 1 / dz;
+        int negative = Bvh.negativeMask(ix, iy, iz);
+        float[] box = tree.bounds;
+        int[] links = tree.links;
+        int[] order = tree.order;
         double[] p = positions;
         int[] tri = triangles;
-        for (int i = 0, n = tri.length / 3; i < n; i++) {
-            if ((degenerate[i >>> 6] & (1L << i)) != 0) {
-                continue;
+        int[] stack = new int[tree.stackSize()];
+        int top = 0, node = 0, tested = 0;
+        double best = maxDistance;
+        int bestTriangle = -1;
+        while (true) {
+            tested++;
+            if (Bvh.reaches(box, node, ox, oy, oz, ix, iy, iz, negative, best)) {
+                int meta = links[2 * node + 1];
+                if (meta < 0) {
+                    int second = links[2 * node];
+                    if ((negative >> (-1 - meta) & 1) != 0) {
+                        stack[top++] = node + 1;
+                        node = second;
+                    } else {
+                        stack[top++] = second;
+                        node = node + 1;
+                    }
+                    continue;
+                }
+                for (int k = links[2 * node], end = k + meta; k < end; k++) {
+                    int i = order[k];
+                    int a = 3 * tri[3 * i], c1 = 3 * tri[3 * i + 1], c2 = 3 * tri[3 * i + 2];
+                    tested++;
+                    double t = MollerTrumbore.intersect(p[a], p[a + 1], p[a + 2], p[c1], p[c1 + 1], p[c1 + 2],
+                            p[c2], p[c2 + 1], p[c2 + 2], ox, oy, oz, dx, dy, dz, best, hit);
+                    if (t != Double.POSITIVE_INFINITY) {
+                        best = t;
+                        bestTriangle = i;
+                        if (anyHit) {
+                            top = 0;
+                            break;
+                        }
+                    }
+                }
             }
-            int a = 3 * tri[3 * i], b = 3 * tri[3 * i + 1], c = 3 * tri[3 * i + 2];
-            double t = MollerTrumbore.intersect(p[a], p[a + 1], p[a + 2], p[b], p[b + 1], p[b + 2],
-                    p[c], p[c + 1], p[c + 2], ox, oy, oz, dx, dy, dz, best, hit);
-            if (t != Double.POSITIVE_INFINITY) {
-                best = t;
-                bestTriangle = i;
+            if (top == 0) {
+                break;
             }
+            node = stack[--top];
+        }
+        if (cost != null) {
+            cost[0] += tested;
         }
         if (bestTriangle < 0) {
             return Double.POSITIVE_INFINITY;
@@ -222,7 +310,7 @@ public final class Mesh extends Primitive {
     @Override
     protected CollisionData localCheckCollision(Ray ray) {
         double[] hit = new double[3];
-        double t = nearest(ray.ox, ray.oy, ray.oz, ray.dx, ray.dy, ray.dz, ray.maxDistance, hit);
+        double t = traverse(ray.ox, ray.oy, ray.oz, ray.dx, ray.dy, ray.dz, ray.maxDistance, false, hit, null);
         if (t == Double.POSITIVE_INFINITY) {
             return CollisionData.noCollision();
         }

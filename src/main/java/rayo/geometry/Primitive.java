@@ -119,7 +119,33 @@ public abstract class Primitive {
      * shadow-ray query. Same answer as {@code hitDistance(ray) < ∞}.
      */
     public boolean intersects(Ray worldRay) {
-        return hitDistance(worldRay) != Double.POSITIVE_INFINITY;
+        return intersects(worldRay.ox, worldRay.oy, worldRay.oz, worldRay.dx, worldRay.dy, worldRay.dz,
+                worldRay.maxDistance);
+    }
+
+    /**
+     * {@link #intersects(Ray)} for a ray given by its components in the parent space; see
+     * {@link #hitDistance(double, double, double, double, double, double, double)}.
+     */
+    final boolean intersects(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance) {
+        if (identity) {
+            return localIntersects(ox, oy, oz, dx, dy, dz, maxDistance);
+        }
+        if (translation) {
+            return localIntersects(ox + i03, oy + i13, oz + i23, dx, dy, dz, maxDistance);
+        }
+        return localIntersects(pointX(ox, oy, oz), pointY(ox, oy, oz), pointZ(ox, oy, oz),
+                directionX(dx, dy, dz), directionY(dx, dy, dz), directionZ(dx, dy, dz), maxDistance);
+    }
+
+    /**
+     * Whether the local ray {@code o + t·d} hits at some {@code 0 < t ≤ maxDistance}. This
+     * default asks {@link #localHitDistance}; shapes with many parts ({@link Mesh},
+     * {@link Group}) override it to stop at the first part hit.
+     */
+    protected boolean localIntersects(double ox, double oy, double oz, double dx, double dy, double dz,
+            double maxDistance) {
+        return localHitDistance(ox, oy, oz, dx, dy, dz, maxDistance) != Double.POSITIVE_INFINITY;
     }
 
     /**

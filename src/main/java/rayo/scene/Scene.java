@@ -5,6 +5,7 @@ import java.util.List;
 import java.util.Objects;
 import java.util.Optional;
 import rayo.geometry.AABB;
+import rayo.geometry.Aggregate;
 import rayo.geometry.CollisionData;
 import rayo.geometry.Mesh;
 import rayo.geometry.Primitive;
@@ -17,6 +18,11 @@ import rayo.math.Vector3;
  * queries of the lecture: the closest hit of a ray ({@link #intersect(Ray)}) and the
  * visibility function {@code V(x, y)} ({@link #visible(Vector3, Vector3)}).
  *
+ * <p>The queries run through a two-level bounding volume hierarchy: an {@link Aggregate}
+ * over the objects' world boxes, and inside each {@link Mesh} a hierarchy over its
+ * triangles in its local space, shared by the instances of that mesh. Planes stay out of
+ * the tree and are tested on every ray.
+ *
  * <p>Immutable once built, and safe to query from many threads at once.
  */
 public final class Scene {
@@ -24,9 +30,15 @@ public final class Scene {
     private final SceneObject[] objects;
     private final Camera camera;
     private final List<PointLight> lights;
+    private final Aggregate aggregate;
 
     private Scene(Builder builder) {
         this.objects = builder.objects.toArray(new SceneObject[0]);
+        List<Primitive> primitives = new ArrayList<>(objects.length);
+        for (SceneObject object : objects) {
+            primitives.add(object.primitive());
+        }
+        this.aggregate = new Aggregate(primitives);
         this.camera = builder.camera;
         this.lights = List.copyOf(builder.lights);
     }
@@ -42,36 +54,17 @@ public final class Scene {
      * {@link CollisionData#noCollision()}.
      */
     public CollisionData intersect(Ray ray) {
-        Objects.requireNonNull(ray, "ray");
-        double best = ray.getMaxDistance();
-        int bestObject = -1;
-        for (int i = 0; i < objects.length; i++) {
-            double t = objects[i].primitive().hitDistance(ray.withMaxDistance(best));
-            if (t <= best) {
-                best = t;
-                bestObject = i;
-            }
-        }
-        if (bestObject < 0) {
-            return CollisionData.noCollision();
-        }
-        return objects[bestObject].primitive().checkCollision(ray.withMaxDistance(best)).withObjectIndex(bestObject);
+        return aggregate.intersect(Objects.requireNonNull(ray, "ray"));
     }
 
-    /** The {@code t} of the closest hit of {@code ray}, or {@code +∞}: {@code intersect(ray).getT()}. */
+    /** The {@code t} of the closest hit of {@code ray}, or {@code +∞}: {@code intersect(ray).getT()}, allocation-free. */
     public double hitDistance(Ray ray) {
-        return intersect(ray).getT();
+        return aggregate.hitDistance(Objects.requireNonNull(ray, "ray"));
     }
 
     /** Whether anything lies on {@code ray} at {@code 0 < t ≤ t_max}: the any-hit (shadow) query. */
     public boolean intersects(Ray ray) {
-        Objects.requireNonNull(ray, "ray");
-        for (SceneObject object : objects) {
-            if (object.primitive().intersects(ray)) {
-                return true;
-            }
-        }
-        return false;
+        return aggregate.intersects(Objects.requireNonNull(ray, "ray"));
     }
 
     /**
@@ -89,7 +82,7 @@ public final class Scene {
      * primitives (objects and triangles) tested. The renderer's heat map shows it per pixel.
      */
     public int traversalCost(Ray ray) {
-        return objects.length;
+        return aggregate.traversalCost(Objects.requireNonNull(ray, "ray"));
     }
 
     /** The number of objects. */

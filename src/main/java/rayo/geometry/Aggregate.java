@@ -1,0 +1,198 @@
+package rayo.geometry;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+
+/**
+ * Many primitives in world space behind one bounding volume hierarchy: the top level of a
+ * scene's two-level hierarchy (Sunflow's and pbrt's "aggregate"). Each bounded primitive
+ * enters the hierarchy by its world box ({@link Primitive#getWorldBounds()}); a ray that
+ * reaches one moves into that primitive's local space, where a {@link Mesh} walks its own
+ * hierarchy — which instances of one mesh share. Unbounded primitives (planes) would make
+ * every box infinite, so they stay out of the tree and are tested one by one on every ray.
+ *
+ * <p>Queries: the closest hit with the index of the primitive hit ({@link #intersect}),
+ * its distance alone ({@link #hitDistance}), and the any-hit query for shadow rays
+ * ({@link #intersects}), which stops at the first blocker. Nothing is allocated per node or
+ * per primitive tested but the traversal stack; only {@code intersect} builds a
+ * {@link CollisionData}, for the winner. Immutable and safe to share between threads.
+ */
+public final class Aggregate {
+
+    private final Primitive[] primitives;
+    private final int[] unbounded;
+    private final Bvh bvh;
+
+    /**
+     * The aggregate of {@code primitives}, indexed in list order. An empty list makes an
+     * aggregate that nothing hits.
+     *
+     * @throws NullPointerException if an element is null
+     */
+    public Aggregate(List<? extends Primitive> primitives) {
+        this.primitives = primitives.toArray(new Primitive[0]);
+        List<Integer> planes = new ArrayList<>();
+        int n = this.primitives.length;
+        double[] boxes = new double[6 * n];
+        int[] ids = new int[n];
+        int bounded = 0;
+        for (int i = 0; i < n; i++) {
+            AABB b = Objects.requireNonNull(this.primitives[i], "primitive " + i).getWorldBounds();
+            if (!b.isBounded()) {
+                planes.add(i);
+                continue;
+            }
+            ids[bounded++] = i;
+            boxes[6 * i] = b.minX;
+            boxes[6 * i + 1] = b.minY;
+            boxes[6 * i + 2] = b.minZ;
+            boxes[6 * i + 3] = b.maxX;
+            boxes[6 * i + 4] = b.maxY;
+            boxes[6 * i + 5] = b.maxZ;
+        }
+        this.unbounded = planes.stream().mapToInt(Integer::intValue).toArray();
+        this.bvh = bounded == 0 ? null : BvhBuilder.build(boxes, java.util.Arrays.copyOf(ids, bounded));
+    }
+
+    /** The number of primitives. */
+    public int size() {
+        return primitives.length;
+    }
+
+    /** Primitive {@code index}, in the order given. */
+    public Primitive get(int index) {
+        return primitives[index];
+    }
+
+    /**
+     * The closest hit of {@code ray} ({@code 0 < t ≤ t_max}) in world space, labelled with
+     * the index of the primitive hit ({@link CollisionData#getObjectIndex()}), or
+     * {@link CollisionData#noCollision()}. The hierarchy finds the winner by distance alone;
+     * then only the winner is asked for its full {@link CollisionData}.
+     */
+    public CollisionData intersect(Ray ray) {
+        int[] winner = new int[1];
+        double t = traverse(ray, false, winner, null);
+        if (t == Double.POSITIVE_INFINITY) {
+            return CollisionData.noCollision();
+        }
+        Primitive hit = primitives[winner[0]];
+        CollisionData data = hit.checkCollision(ray.withMaxDistance(t));
+        if (!data.isHit()) { // only if the two paths rounded differently: ask again without the bound
+            data = hit.checkCollision(ray);
+        }
+        return data.withObjectIndex(winner[0]);
+    }
+
+    /** The {@code t} of the closest hit of {@code ray}, or {@code +∞}. Allocates only the traversal stack. */
+    public double hitDistance(Ray ray) {
+        return traverse(ray, false, null, null);
+    }
+
+    /** Whether anything lies on {@code ray} at {@code 0 < t ≤ t_max}; stops at the first primitive hit. */
+    public boolean intersects(Ray ray) {
+        return traverse(ray, true, null, null) != Double.POSITIVE_INFINITY;
+    }
+
+    /**
+     * The work of the closest-hit query of {@code ray}: boxes of this hierarchy tested, plus,
+     * for each primitive tested, the boxes and triangles of its own hierarchy for a
+     * {@link Mesh} and 1 for any other primitive.
+     */
+    public int traversalCost(Ray ray) {
+        int[] cost = new int[1];
+        traverse(ray, false, null, cost);
+        return cost[0];
+    }
+
+    /**
+     * The nearest {@code t} (or, with {@code anyHit}, the first found), front to back
+     * through the hierarchy, then the unbounded primitives. {@code winner[0]} receives the
+     * index hit when {@code winner} is not null; {@code cost[0]} counts the work when
+     * {@code cost} is not null.
+     */
+    private double traverse(Ray ray, boolean anyHit, int[] winner, int[] cost) {
+        double ox = ray.ox, oy = ray.oy, oz = ray.oz, dx = ray.dx, dy = ray.dy, dz = ray.dz;
+        double best = ray.maxDistance;
+        int bestIndex = -1;
+        for (int i : unbounded) {
+            if (cost != null) {
+                cost[0]++;
+            }
+            double t = primitives[i].hitDistance(ox, oy, oz, dx, dy, dz, best);
+            if (t != Double.POSITIVE_INFINITY) {
+                best = t;
+                bestIndex = i;
+                if (anyHit) {
+                    return t;
+                }
+            }
+        }
+        Bvh tree = bvh;
+        if (tree != null) {
+            double ix = ray.invDx, iy = ray.invDy, iz = ray.invDz;
+            int negative = Bvh.negativeMask(ix, iy, iz);
+            float[] box = tree.bounds;
+            int[] links = tree.links;
+            int[] order = tree.order;
+            int[] stack = new int[tree.stackSize()];
+            int top = 0, node = 0;
+            while (true) {
+                if (cost != null) {
+                    cost[0]++;
+                }
+                if (Bvh.reaches(box, node, ox, oy, oz, ix, iy, iz, negative, best)) {
+                    int meta = links[2 * node + 1];
+                    if (meta < 0) {
+                        int second = links[2 * node];
+                        if ((negative >> (-1 - meta) & 1) != 0) {
+                            stack[top++] = node + 1;
+                            node = second;
+                        } else {
+                            stack[top++] = second;
+                            node = node + 1;
+                        }
+                        continue;
+                    }
+                    for (int k = links[2 * node], end = k + meta; k < end; k++) {
+                        int i = order[k];
+                        Primitive primitive = primitives[i];
+                        if (cost != null) {
+                            cost[0] += primitive instanceof Mesh mesh
+                                    ? mesh.traversalCost(ray.withMaxDistance(best)) : 1;
+                        }
+                        if (anyHit) {
+                            if (primitive.intersects(ox, oy, oz, dx, dy, dz, best)) {
+                                return 0; // any value but +∞
+                            }
+                            continue;
+                        }
+                        double t = primitive.hitDistance(ox, oy, oz, dx, dy, dz, best);
+                        if (t != Double.POSITIVE_INFINITY) {
+                            best = t;
+                            bestIndex = i;
+                        }
+                    }
+                }
+                if (top == 0) {
+                    break;
+                }
+                node = stack[--top];
+            }
+        }
+        if (bestIndex < 0) {
+            return Double.POSITIVE_INFINITY;
+        }
+        if (winner != null) {
+            winner[0] = bestIndex;
+        }
+        return best;
+    }
+
+    @Override
+    public String toString() {
+        return "Aggregate[" + primitives.length + " primitives, " + unbounded.length + " unbounded"
+                + (bvh == null ? "" : ", " + bvh.nodeCount() + " nodes") + "]";
+    }
+}

@@ -1,0 +1,107 @@
+package rayo.geometry;
+
+/**
+ * A bounding volume hierarchy flattened into arrays, the layout of pbrt's
+ * {@code LinearBVHNode}: nodes in depth-first order, so the first child of an inner node
+ * is the next node and only the second child's index is stored. Built by
+ * {@link BvhBuilder}; read by the traversal loops of {@link Mesh} (over triangles) and
+ * {@link Aggregate} (over objects). Package-private, immutable once built.
+ *
+ * <p>Node {@code i} takes
+ * <ul>
+ * <li>{@code bounds[6i .. 6i+5] = minX, minY, minZ, maxX, maxY, maxZ} as floats, rounded
+ *     outward and then widened by one more float step, so the box strictly contains the
+ *     double-precision box of its primitives (24 bytes);</li>
+ * <li>{@code links[2i]}: for a leaf the first position in {@link #order}, for an inner node
+ *     the index of its second child;</li>
+ * <li>{@code links[2i+1]}: for a leaf the number of primitives ({@code ≥ 1}), for an inner
+ *     node {@code −1 − axis} of its split (so it is negative); the second child holds the
+ *     primitives with the larger centroids along that axis.</li>
+ * </ul>
+ * 32 bytes per node. {@code order[first .. first+count−1]} are the primitive ids of a leaf.
+ *
+ * <p><b>Why widen the boxes strictly.</b> A ray with a zero direction component whose origin
+ * lies exactly on a box face gives {@code 0·∞ = NaN} in the slab test. With the box strictly
+ * larger than its primitives, a ray on a face plane cannot touch any of them, so however
+ * NaN is resolved no hit is lost.
+ */
+final class Bvh {
+
+    /**
+     * The relative widening of a slab test's exit distance, {@code 1 + 2γ₃} with
+     * {@code γ₃ = 3u/(1 − 3u)} and {@code u = 2⁻⁵³} (pbrt-v4 §6.8.2): the rounding of
+     * {@code (bound − o)·(1/d)} cannot make a ray that touches a box miss it.
+     */
+    static final double EXIT_SCALE = 1 + 2 * (3 * 0x1p-53 / (1 - 3 * 0x1p-53));
+
+    /**
+     * The relative slack when a box's entry distance is compared with the nearest hit so far:
+     * {@code 1 + 2⁻³⁰}. A triangle hit computed by Möller–Trumbore can come out a few ulps
+     * before the computed entry of a box that contains it (for a hit on a box face, at a
+     * shared vertex); without the slack the traversal could skip it for a hit a few ulps
+     * farther, and differ from testing every triangle.
+     */
+    static final double CULL_SCALE = 1 + 0x1p-30;
+
+    final float[] bounds;
+    final int[] links;
+    final int[] order;
+    /** The longest path from the root to a leaf, in edges: a traversal stack needs this many slots. */
+    final int depth;
+
+    Bvh(float[] bounds, int[] links, int[] order, int depth) {
+        this.bounds = bounds;
+        this.links = links;
+        this.order = order;
+        this.depth = depth;
+    }
+
+    /**
+     * The slab test of node {@code node} (Kay and Kajiya; the near and far face of each axis
+     * chosen by the direction's sign, as pbrt does): whether the ray {@code o + t·d}, with
+     * {@code i = 1/d} and {@code negative} holding bit {@code a} when {@code d_a < 0}, meets
+     * the box at some {@code t} in {@code [0, best]}. A NaN from {@code 0·∞} counts as a miss
+     * on the x axis and as no constraint on y and z; the strict widening makes both safe.
+     */
+    static boolean reaches(float[] box, int node, double ox, double oy, double oz, double ix, double iy, double iz,
+            int negative, double best) {
+        int b = 6 * node;
+        int nx = b + 3 * (negative & 1), ny = b + 1 + 3 * (negative >> 1 & 1), nz = b + 2 + 3 * (negative >> 2 & 1);
+        int fx = 2 * b + 3 - nx, fy = 2 * b + 5 - ny, fz = 2 * b + 7 - nz;
+        double t0 = (box[nx] - ox) * ix, t1 = (box[fx] - ox) * ix;
+        double ty0 = (box[ny] - oy) * iy, ty1 = (box[fy] - oy) * iy;
+        double tz0 = (box[nz] - oz) * iz, tz1 = (box[fz] - oz) * iz;
+        if (ty0 > t0) {
+            t0 = ty0;
+        }
+        if (tz0 > t0) {
+            t0 = tz0;
+        }
+        if (ty1 < t1) {
+            t1 = ty1;
+        }
+        if (tz1 < t1) {
+            t1 = tz1;
+        }
+        return t0 <= t1 * EXIT_SCALE && t0 <= best * CULL_SCALE && t1 >= 0;
+    }
+
+    /** Bit {@code a} set when direction component {@code a} is negative, from the inverse direction. */
+    static int negativeMask(double ix, double iy, double iz) {
+        return (ix < 0 ? 1 : 0) | (iy < 0 ? 2 : 0) | (iz < 0 ? 4 : 0);
+    }
+
+    int nodeCount() {
+        return links.length / 2;
+    }
+
+    /** The size of the traversal stack: one slot per level, plus one. */
+    int stackSize() {
+        return depth + 1;
+    }
+
+    /** Bytes held by the node and order arrays (array headers left out). */
+    long payloadBytes() {
+        return 4L * bounds.length + 4L * links.length + 4L * order.length;
+    }
+}

@@ -1,0 +1,234 @@
+package rayo.geometry;
+
+/**
+ * Builds a {@link Bvh} over primitives given by their boxes, with the surface area
+ * heuristic evaluated on bins (Wald, "On fast Construction of SAH-based Bounding Volume
+ * Hierarchies", 2007; pbrt-v4 §7.3.2). Package-private.
+ *
+ * <p>At a node of {@code n} primitives with box area {@code A}, the centroids are binned
+ * into {@value #BINS} equal slabs along the axis where their extent is largest. For each of
+ * the {@code BINS − 1} planes between bins, the cost of splitting there is
+ * <pre>
+ * C(split) = C_trav + (A_L·n_L + A_R·n_R) / A        (C_trav = 1/2, one primitive test = 1)
+ * </pre>
+ * and the cheapest plane is taken, unless a leaf, of cost {@code n}, is cheaper and
+ * {@code n ≤ }{@value #MAX_LEAF}. Nodes too large for a leaf that have no useful plane (all
+ * centroids in one bin) are halved by position, and so are nodes below depth
+ * {@value #MAX_SAH_DEPTH}, which bounds the depth at {@code MAX_SAH_DEPTH + log₂ n} whatever
+ * the input.
+ *
+ * <p>The build works on flat arrays: a box per primitive ({@code double[6]} each), its
+ * centroid, and a permutation of ids that is partitioned in place; nothing is allocated per
+ * node beyond the final node arrays.
+ */
+final class BvhBuilder {
+
+    static final int BINS = 16;
+    static final int MAX_LEAF = 8;
+    static final int MAX_SAH_DEPTH = 48;
+    private static final double TRAVERSAL_COST = 0.5;
+
+    private final double[] boxes;
+    private final double[] centroids;
+    private final int[] order;
+    private final float[] nodeBounds;
+    private final int[] links;
+    private int nodeCount;
+    private int depth;
+
+    // Scratch for the bins, reused at every node.
+    private final int[] binCount = new int[BINS];
+    private final double[] binBox = new double[6 * BINS];
+    private final double[] rightArea = new double[BINS];
+
+    private BvhBuilder(double[] boxes, int[] ids) {
+        this.boxes = boxes;
+        this.order = ids;
+        int n = ids.length;
+        this.centroids = new double[3 * (boxes.length / 6)];
+        for (int id : ids) {
+            for (int axis = 0; axis < 3; axis++) {
+                centroids[3 * id + axis] = 0.5 * (boxes[6 * id + axis] + boxes[6 * id + 3 + axis]);
+            }
+        }
+        this.nodeBounds = new float[6 * Math.max(1, 2 * n - 1)];
+        this.links = new int[2 * Math.max(1, 2 * n - 1)];
+    }
+
+    /**
+     * The hierarchy over the primitives {@code ids} (taken over, and permuted into leaf
+     * order), whose boxes are {@code boxes[6·id .. 6·id+5] = min xyz, max xyz}.
+     *
+     * @throws IllegalArgumentException if {@code ids} is empty
+     */
+    static Bvh build(double[] boxes, int[] ids) {
+        if (ids.length == 0) {
+            throw new IllegalArgumentException("a BVH needs at least one primitive");
+        }
+        BvhBuilder builder = new BvhBuilder(boxes, ids);
+        builder.build(0, ids.length, 0);
+        int nodes = builder.nodeCount;
+        float[] bounds = builder.nodeBounds.length == 6 * nodes ? builder.nodeBounds
+                : java.util.Arrays.copyOf(builder.nodeBounds, 6 * nodes);
+        int[] links = builder.links.length == 2 * nodes ? builder.links : java.util.Arrays.copyOf(builder.links, 2 * nodes);
+        return new Bvh(bounds, links, ids, builder.depth);
+    }
+
+    /** Builds the subtree over {@code order[start .. end−1]} at node {@code nodeCount}; returns its index. */
+    private int build(int start, int end, int level) {
+        int node = nodeCount++;
+        depth = Math.max(depth, level);
+        double bx0 = Double.POSITIVE_INFINITY, by0 = bx0, bz0 = bx0, bx1 = -bx0, by1 = -bx0, bz1 = -bx0;
+        double cx0 = Double.POSITIVE_INFINITY, cy0 = cx0, cz0 = cx0, cx1 = -cx0, cy1 = -cx0, cz1 = -cx0;
+        for (int i = start; i < end; i++) {
+            int id = order[i];
+            int b = 6 * id, c = 3 * id;
+            bx0 = Math.min(bx0, boxes[b]); by0 = Math.min(by0, boxes[b + 1]); bz0 = Math.min(bz0, boxes[b + 2]);
+            bx1 = Math.max(bx1, boxes[b + 3]); by1 = Math.max(by1, boxes[b + 4]); bz1 = Math.max(bz1, boxes[b + 5]);
+            cx0 = Math.min(cx0, centroids[c]); cy0 = Math.min(cy0, centroids[c + 1]); cz0 = Math.min(cz0, centroids[c + 2]);
+            cx1 = Math.max(cx1, centroids[c]); cy1 = Math.max(cy1, centroids[c + 1]); cz1 = Math.max(cz1, centroids[c + 2]);
+        }
+        setBounds(node, bx0, by0, bz0, bx1, by1, bz1);
+        int n = end - start;
+        if (n == 1) {
+            return leaf(node, start, n);
+        }
+        double ex = cx1 - cx0, ey = cy1 - cy0, ez = cz1 - cz0;
+        int axis = ex >= ey && ex >= ez ? 0 : ey >= ez ? 1 : 2;
+        double lo = axis == 0 ? cx0 : axis == 1 ? cy0 : cz0;
+        double extent = axis == 0 ? ex : axis == 1 ? ey : ez;
+        int mid = -1;
+        if (extent > 0 && level < MAX_SAH_DEPTH) {
+            mid = sahSplit(start, end, axis, lo, extent, area(bx0, by0, bz0, bx1, by1, bz1));
+            if (mid == 0) {
+                return leaf(node, start, n);
+            }
+        }
+        if (mid <= start || mid >= end) {
+            if (n <= MAX_LEAF) {
+                return leaf(node, start, n);
+            }
+            mid = (start + end) >>> 1; // no useful plane: halve by position
+        }
+        build(start, mid, level + 1);
+        int second = build(mid, end, level + 1);
+        links[2 * node] = second;
+        links[2 * node + 1] = -1 - axis;
+        return node;
+    }
+
+    /**
+     * Bins the centroids along {@code axis}, finds the cheapest plane and partitions
+     * {@code order[start .. end−1]} by it; returns the first position of the second half,
+     * 0 when a leaf is cheaper, or −1 when no plane separates anything.
+     */
+    private int sahSplit(int start, int end, int axis, double lo, double extent, double nodeArea) {
+        java.util.Arrays.fill(binCount, 0);
+        for (int k = 0; k < BINS; k++) {
+            binBox[6 * k] = binBox[6 * k + 1] = binBox[6 * k + 2] = Double.POSITIVE_INFINITY;
+            binBox[6 * k + 3] = binBox[6 * k + 4] = binBox[6 * k + 5] = Double.NEGATIVE_INFINITY;
+        }
+        double scale = BINS / extent;
+        for (int i = start; i < end; i++) {
+            int id = order[i];
+            int k = bin(centroids[3 * id + axis], lo, scale);
+            binCount[k]++;
+            int b = 6 * id, o = 6 * k;
+            for (int j = 0; j < 3; j++) {
+                binBox[o + j] = Math.min(binBox[o + j], boxes[b + j]);
+                binBox[o + 3 + j] = Math.max(binBox[o + 3 + j], boxes[b + 3 + j]);
+            }
+        }
+        // Sweep from the right: area and count of bins k..BINS−1.
+        double x0 = Double.POSITIVE_INFINITY, y0 = x0, z0 = x0, x1 = -x0, y1 = -x0, z1 = -x0;
+        for (int k = BINS - 1; k > 0; k--) {
+            int o = 6 * k;
+            x0 = Math.min(x0, binBox[o]); y0 = Math.min(y0, binBox[o + 1]); z0 = Math.min(z0, binBox[o + 2]);
+            x1 = Math.max(x1, binBox[o + 3]); y1 = Math.max(y1, binBox[o + 4]); z1 = Math.max(z1, binBox[o + 5]);
+            rightArea[k] = area(x0, y0, z0, x1, y1, z1);
+        }
+        // Sweep from the left, pricing the plane between bin k−1 and bin k.
+        x0 = Double.POSITIVE_INFINITY; y0 = x0; z0 = x0; x1 = -x0; y1 = -x0; z1 = -x0;
+        int leftCount = 0, n = end - start;
+        double bestCost = Double.POSITIVE_INFINITY;
+        int bestPlane = -1;
+        for (int k = 1; k < BINS; k++) {
+            int o = 6 * (k - 1);
+            x0 = Math.min(x0, binBox[o]); y0 = Math.min(y0, binBox[o + 1]); z0 = Math.min(z0, binBox[o + 2]);
+            x1 = Math.max(x1, binBox[o + 3]); y1 = Math.max(y1, binBox[o + 4]); z1 = Math.max(z1, binBox[o + 5]);
+            leftCount += binCount[k - 1];
+            int rightCount = n - leftCount;
+            if (leftCount == 0 || rightCount == 0) {
+                continue;
+            }
+            double cost = area(x0, y0, z0, x1, y1, z1) * leftCount + rightArea[k] * rightCount;
+            if (cost < bestCost) {
+                bestCost = cost;
+                bestPlane = k;
+            }
+        }
+        if (bestPlane < 0) {
+            return -1;
+        }
+        double splitCost = TRAVERSAL_COST + (nodeArea > 0 ? bestCost / nodeArea : n);
+        if (n <= MAX_LEAF && splitCost >= n) {
+            return 0;
+        }
+        // Partition: ids whose bin is below the plane first.
+        int i = start, j = end - 1;
+        while (i <= j) {
+            if (bin(centroids[3 * order[i] + axis], lo, scale) < bestPlane) {
+                i++;
+            } else {
+                int swap = order[i];
+                order[i] = order[j];
+                order[j--] = swap;
+            }
+        }
+        return i;
+    }
+
+    private static int bin(double c, double lo, double scale) {
+        int k = (int) ((c - lo) * scale);
+        return k < 0 ? 0 : k >= BINS ? BINS - 1 : k;
+    }
+
+    private static double area(double x0, double y0, double z0, double x1, double y1, double z1) {
+        double dx = x1 - x0, dy = y1 - y0, dz = z1 - z0;
+        return 2 * (dx * dy + dy * dz + dz * dx);
+    }
+
+    private int leaf(int node, int start, int count) {
+        links[2 * node] = start;
+        links[2 * node + 1] = count;
+        return node;
+    }
+
+    private void setBounds(int node, double x0, double y0, double z0, double x1, double y1, double z1) {
+        int o = 6 * node;
+        nodeBounds[o] = below(x0);
+        nodeBounds[o + 1] = below(y0);
+        nodeBounds[o + 2] = below(z0);
+        nodeBounds[o + 3] = above(x1);
+        nodeBounds[o + 4] = above(y1);
+        nodeBounds[o + 5] = above(z1);
+    }
+
+    /** The float one step below the largest float ≤ {@code d}: strictly below {@code d}. */
+    static float below(double d) {
+        float f = (float) d;
+        if (f > d) {
+            f = Math.nextDown(f);
+        }
+        return Math.nextDown(f);
+    }
+
+    /** The float one step above the smallest float ≥ {@code d}: strictly above {@code d}. */
+    static float above(double d) {
+        float f = (float) d;
+        if (f < d) {
+            f = Math.nextUp(f);
+        }
+        return Math.nextUp(f);
+    }
+}

@@ -1,0 +1,335 @@
+package rayo.geometry;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assertions.fail;
+
+import java.util.SplittableRandom;
+import java.util.function.Function;
+import java.util.stream.Stream;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.Arguments;
+import org.junit.jupiter.params.provider.MethodSource;
+import org.junit.jupiter.api.Test;
+import rayo.math.EulerAngles;
+import rayo.math.Transform;
+import rayo.math.Vector3;
+
+/**
+ * The mesh hierarchy against brute force: for every test mesh and many rays, the BVH's
+ * closest hit equals the minimum over all its triangles tested one by one (same kernel, so
+ * the same {@code t} bit for bit), its any-hit answer equals "some triangle is hit", and the
+ * tree keeps its invariants.
+ */
+class MeshBvhTest {
+
+    private static final int RAYS = 4000;
+
+    static Stream<Arguments> meshes() {
+        return Stream.of(
+                Arguments.of("random soup", soup(600, 1, 7)),
+                Arguments.of("closed sphere", sphere(24, 48, 1)),
+                Arguments.of("flat grid in z = 0", grid(40, 0)),
+                Arguments.of("far from the origin", offset(sphere(12, 24, 3), 1e6)),
+                Arguments.of("with degenerate triangles", withDegenerates(soup(300, 1, 11))),
+                Arguments.of("identical triangles", identical(50)),
+                Arguments.of("exponentially spaced", exponential(200)),
+                Arguments.of("one triangle", soup(1, 1, 3)));
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("meshes")
+    void closestHitEqualsBruteForce(String name, Mesh mesh) {
+        checkAgainstBruteForce(mesh, 101);
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("meshes")
+    void anInstanceUnderATransformEqualsBruteForce(String name, Mesh mesh) {
+        Mesh instance = mesh.withTransform(Transform.trs(new Vector3(0.5, -2, 3),
+                EulerAngles.ofDegrees(30, -20, 75), new Vector3(2, 0.5, 1.5)));
+        assertTrue(instance.sharesGeometryWith(mesh));
+        assertTrue(instance.bvh() == mesh.bvh(), "an instance shares the hierarchy");
+        checkAgainstBruteForce(instance, 202);
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("meshes")
+    void theTreeKeepsItsInvariants(String name, Mesh mesh) {
+        Bvh bvh = mesh.bvh();
+        int[] seen = new int[mesh.getTriangleCount()];
+        checkNode(mesh, bvh, 0, seen, 0);
+        for (int tri = 0; tri < seen.length; tri++) {
+            assertEquals(mesh.isDegenerate(tri) ? 0 : 1, seen[tri], "triangle " + tri + " appears once unless degenerate");
+        }
+        assertTrue(bvh.depth <= BvhBuilder.MAX_SAH_DEPTH + 32 - Integer.numberOfLeadingZeros(seen.length) + 1,
+                "depth " + bvh.depth);
+    }
+
+    @Test
+    void aMeshOfOnlyDegenerateTrianglesHasNoTreeAndIsNeverHit() {
+        Mesh mesh = new Mesh(new double[] {0, 0, 0, 1, 1, 1, 2, 2, 2}, new int[] {0, 1, 2, 0, 0, 1});
+        assertNull(mesh.bvh());
+        Ray ray = new Ray(new Vector3(1, 1, 5), new Vector3(0, 0, -1));
+        assertEquals(Double.POSITIVE_INFINITY, mesh.hitDistance(ray));
+        assertTrue(!mesh.intersects(ray));
+        assertTrue(!mesh.checkCollision(ray).isHit());
+    }
+
+    @Test
+    void theCostCountsBoxesAndTriangles() {
+        Mesh mesh = sphere(24, 48, 1);
+        Ray miss = new Ray(new Vector3(5, 5, 5), new Vector3(1, 0, 0));
+        assertEquals(1, mesh.traversalCost(miss), "a ray away from the root box tests one box");
+        Ray through = new Ray(new Vector3(0.01, 0.02, 5), new Vector3(0, 0, -1));
+        int cost = mesh.traversalCost(through);
+        assertTrue(cost > 2 && cost < mesh.getTriangleCount() / 4, "cost " + cost);
+    }
+
+    private static void checkNode(Mesh mesh, Bvh bvh, int node, int[] seen, int level) {
+        assertTrue(level <= bvh.depth);
+        int meta = bvh.links[2 * node + 1];
+        if (meta < 0) {
+            assertTrue(-1 - meta <= 2, "axis");
+            int first = node + 1, second = bvh.links[2 * node];
+            assertTrue(second > first, "depth-first layout");
+            for (int child : new int[] {first, second}) {
+                for (int a = 0; a < 3; a++) {
+                    assertTrue(bvh.bounds[6 * node + a] <= bvh.bounds[6 * child + a]);
+                    assertTrue(bvh.bounds[6 * node + 3 + a] >= bvh.bounds[6 * child + 3 + a]);
+                }
+                checkNode(mesh, bvh, child, seen, level + 1);
+            }
+            return;
+        }
+        assertTrue(meta >= 1 && meta <= BvhBuilder.MAX_LEAF, "leaf size " + meta);
+        for (int k = bvh.links[2 * node]; k < bvh.links[2 * node] + meta; k++) {
+            int tri = bvh.order[k];
+            seen[tri]++;
+            for (int corner = 0; corner < 3; corner++) {
+                Vector3 v = mesh.getVertex(mesh.getTriangleVertex(tri, corner));
+                double[] c = {v.x(), v.y(), v.z()};
+                for (int a = 0; a < 3; a++) {
+                    assertTrue(bvh.bounds[6 * node + a] < c[a] && c[a] < bvh.bounds[6 * node + 3 + a],
+                            "the box strictly contains triangle " + tri);
+                }
+            }
+        }
+    }
+
+    /** Compares the mesh with a loop over {@link Triangle}s built from its triangles under its transform. */
+    private static void checkAgainstBruteForce(Mesh mesh, long seed) {
+        Triangle[] triangles = new Triangle[mesh.getTriangleCount()];
+        for (int i = 0; i < triangles.length; i++) {
+            if (!mesh.isDegenerate(i)) {
+                triangles[i] = new Triangle(corner(mesh, i, 0), corner(mesh, i, 1), corner(mesh, i, 2), mesh.getTransform());
+            }
+        }
+        AABB bounds = mesh.getWorldBounds();
+        SplittableRandom random = new SplittableRandom(seed);
+        Function<SplittableRandom, Ray> rays = r -> randomRay(r, bounds, triangles);
+        int hits = 0;
+        for (int k = 0; k < RAYS; k++) {
+            Ray ray = rays.apply(random);
+            double expected = Double.POSITIVE_INFINITY;
+            int expectedTriangle = -1, ties = 0;
+            for (int i = 0; i < triangles.length; i++) {
+                if (triangles[i] == null) {
+                    continue;
+                }
+                double t = triangles[i].hitDistance(ray);
+                if (t < expected) {
+                    expected = t;
+                    expectedTriangle = i;
+                    ties = 0;
+                } else if (t == expected && t != Double.POSITIVE_INFINITY) {
+                    ties++;
+                }
+            }
+            double t = mesh.hitDistance(ray);
+            if (t != expected) {
+                fail("ray " + k + " " + ray + ": BVH t = " + t + ", brute force t = " + expected
+                        + " (triangle " + expectedTriangle + ")");
+            }
+            assertEquals(expected != Double.POSITIVE_INFINITY, mesh.intersects(ray), () -> "any-hit, " + ray);
+            CollisionData hit = mesh.checkCollision(ray);
+            assertEquals(expected, hit.getT(), "checkCollision agrees with hitDistance");
+            if (hit.isHit()) {
+                hits++;
+                if (ties == 0) {
+                    assertEquals(expectedTriangle, hit.getTriangleIndex(), () -> "triangle index, " + ray);
+                }
+            }
+        }
+        assertTrue(hits > RAYS / 20, "the ray set must hit often enough to test something: " + hits);
+    }
+
+    private static Vector3 corner(Mesh mesh, int triangle, int corner) {
+        return mesh.getVertex(mesh.getTriangleVertex(triangle, corner));
+    }
+
+    /**
+     * A mix: rays between random points around the bounds, rays aimed at random vertices and
+     * edge midpoints of triangles (so edges and vertices are crossed exactly), axis-aligned
+     * rays (zero direction components), and short rays whose maximum distance cuts hits off.
+     */
+    private static Ray randomRay(SplittableRandom r, AABB b, Triangle[] triangles) {
+        double pad = 0.05 * b.getSize().magnitude();
+        Vector3 min = b.getMin().subtract(new Vector3(pad, pad, pad)), max = b.getMax().add(new Vector3(pad, pad, pad));
+        Vector3 size = max.subtract(min);
+        Vector3 from = new Vector3(min.x() - size.x() + 3 * size.x() * r.nextDouble(),
+                min.y() - size.y() + 3 * size.y() * r.nextDouble(), min.z() - size.z() + 3 * size.z() * r.nextDouble());
+        Vector3 to;
+        int kind = r.nextInt(5);
+        Triangle target = triangles[r.nextInt(triangles.length)];
+        if (kind == 0 || target == null) {
+            to = new Vector3(min.x() + size.x() * r.nextDouble(), min.y() + size.y() * r.nextDouble(),
+                    min.z() + size.z() * r.nextDouble());
+        } else if (kind == 1) {
+            to = world(target, r.nextInt(3));
+        } else if (kind == 2) {
+            int c = r.nextInt(3);
+            to = world(target, c).add(world(target, (c + 1) % 3)).scale(0.5);
+        } else if (kind == 3) {
+            Vector3 inside = new Vector3(min.x() + size.x() * r.nextDouble(), min.y() + size.y() * r.nextDouble(),
+                    min.z() + size.z() * r.nextDouble());
+            int axis = r.nextInt(3);
+            Vector3 d = axis == 0 ? Vector3.UNIT_X : axis == 1 ? Vector3.UNIT_Y : Vector3.UNIT_Z;
+            return new Ray(inside, r.nextBoolean() ? d : d.negate());
+        } else {
+            Vector3 t = world(target, 0).scale(0.3).add(world(target, 1).scale(0.3))
+                    .add(world(target, 2).scale(0.4));
+            return new Ray(from, t.subtract(from).scale(0.5 + r.nextDouble()), r.nextDouble() * 2);
+        }
+        Vector3 d = to.subtract(from);
+        return d.magnitude() > 0 ? new Ray(from, d.scale(0.25 + r.nextDouble())) : new Ray(from, Vector3.UNIT_Z);
+    }
+
+    private static Vector3 world(Triangle t, int corner) {
+        return t.getTransform().transformPoint(t.getVertex(corner));
+    }
+
+    // ---- test meshes ----
+
+    static Mesh soup(int count, double size, long seed) {
+        SplittableRandom r = new SplittableRandom(seed);
+        double[] p = new double[9 * count];
+        int[] t = new int[3 * count];
+        for (int i = 0; i < count; i++) {
+            double cx = 10 * r.nextDouble(), cy = 10 * r.nextDouble(), cz = 10 * r.nextDouble();
+            for (int c = 0; c < 3; c++) {
+                p[9 * i + 3 * c] = cx + size * (r.nextDouble() - 0.5);
+                p[9 * i + 3 * c + 1] = cy + size * (r.nextDouble() - 0.5);
+                p[9 * i + 3 * c + 2] = cz + size * (r.nextDouble() - 0.5);
+                t[3 * i + c] = 3 * i + c;
+            }
+        }
+        return new Mesh(p, t);
+    }
+
+    static Mesh sphere(int rings, int segments, double radius) {
+        int vertices = (rings + 1) * (segments + 1);
+        double[] p = new double[3 * vertices];
+        for (int i = 0; i <= rings; i++) {
+            double theta = Math.PI * i / rings;
+            for (int j = 0; j <= segments; j++) {
+                double phi = 2 * Math.PI * j / segments;
+                int v = 3 * (i * (segments + 1) + j);
+                p[v] = radius * Math.sin(theta) * Math.cos(phi);
+                p[v + 1] = radius * Math.sin(theta) * Math.sin(phi);
+                p[v + 2] = radius * Math.cos(theta);
+            }
+        }
+        int[] t = new int[6 * rings * segments];
+        int k = 0;
+        for (int i = 0; i < rings; i++) {
+            for (int j = 0; j < segments; j++) {
+                int a = i * (segments + 1) + j, b = a + segments + 1;
+                t[k++] = a; t[k++] = b; t[k++] = a + 1;
+                t[k++] = a + 1; t[k++] = b; t[k++] = b + 1;
+            }
+        }
+        return new Mesh(p, t); // the pole rows are degenerate (repeated positions): kept and flagged
+    }
+
+    static Mesh grid(int n, double z) {
+        double[] p = new double[3 * (n + 1) * (n + 1)];
+        for (int i = 0; i <= n; i++) {
+            for (int j = 0; j <= n; j++) {
+                int v = 3 * (i * (n + 1) + j);
+                p[v] = i;
+                p[v + 1] = j;
+                p[v + 2] = z;
+            }
+        }
+        int[] t = new int[6 * n * n];
+        int k = 0;
+        for (int i = 0; i < n; i++) {
+            for (int j = 0; j < n; j++) {
+                int a = i * (n + 1) + j, b = a + n + 1;
+                t[k++] = a; t[k++] = b; t[k++] = a + 1;
+                t[k++] = a + 1; t[k++] = b; t[k++] = b + 1;
+            }
+        }
+        return new Mesh(p, t);
+    }
+
+    static Mesh offset(Mesh mesh, double by) {
+        double[] p = new double[3 * mesh.getVertexCount()];
+        for (int v = 0; v < mesh.getVertexCount(); v++) {
+            Vector3 x = mesh.getVertex(v);
+            p[3 * v] = x.x() + by;
+            p[3 * v + 1] = x.y() - by;
+            p[3 * v + 2] = x.z() + by;
+        }
+        return new Mesh(p, triangles(mesh));
+    }
+
+    static Mesh withDegenerates(Mesh mesh) {
+        int n = mesh.getTriangleCount();
+        double[] p = new double[3 * mesh.getVertexCount() + 9];
+        for (int v = 0; v < mesh.getVertexCount(); v++) {
+            Vector3 x = mesh.getVertex(v);
+            p[3 * v] = x.x();
+            p[3 * v + 1] = x.y();
+            p[3 * v + 2] = x.z();
+        }
+        int base = mesh.getVertexCount();
+        double[] line = {2, 2, 2, 4, 4, 4, 8, 8, 8}; // collinear, through the soup
+        System.arraycopy(line, 0, p, 3 * base, 9);
+        int[] t = java.util.Arrays.copyOf(triangles(mesh), 3 * n + 6);
+        t[3 * n] = base; t[3 * n + 1] = base + 1; t[3 * n + 2] = base + 2;
+        t[3 * n + 3] = 0; t[3 * n + 4] = 0; t[3 * n + 5] = 1;
+        return new Mesh(p, t);
+    }
+
+    static Mesh identical(int copies) {
+        double[] p = {0, 0, 0, 1, 0, 0, 0, 1, 0.5};
+        int[] t = new int[3 * copies];
+        for (int i = 0; i < t.length; i++) {
+            t[i] = i % 3;
+        }
+        return new Mesh(p, t);
+    }
+
+    static Mesh exponential(int count) {
+        double[] p = new double[9 * count];
+        int[] t = new int[3 * count];
+        for (int i = 0; i < count; i++) {
+            double x = Math.pow(1.1, i) * 1e-6;
+            double[] tri = {x, 0, 0, x, 1, 0, x, 0, 1};
+            System.arraycopy(tri, 0, p, 9 * i, 9);
+            t[3 * i] = 3 * i; t[3 * i + 1] = 3 * i + 1; t[3 * i + 2] = 3 * i + 2;
+        }
+        return new Mesh(p, t);
+    }
+
+    private static int[] triangles(Mesh mesh) {
+        int[] t = new int[3 * mesh.getTriangleCount()];
+        for (int i = 0; i < t.length; i++) {
+            t[i] = mesh.getTriangleVertex(i / 3, i % 3);
+        }
+        return t;
+    }
+}

@@ -1,0 +1,261 @@
+package rayo.scene;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assertions.fail;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.SplittableRandom;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import org.junit.jupiter.api.Test;
+import rayo.geometry.AABB;
+import rayo.geometry.Box;
+import rayo.geometry.CollisionData;
+import rayo.geometry.Cylinder;
+import rayo.geometry.Disc;
+import rayo.geometry.Group;
+import rayo.geometry.Mesh;
+import rayo.geometry.Plane;
+import rayo.geometry.Primitive;
+import rayo.geometry.Ray;
+import rayo.geometry.Rectangle;
+import rayo.geometry.Sphere;
+import rayo.geometry.Triangle;
+import rayo.math.EulerAngles;
+import rayo.math.Transform;
+import rayo.math.Vector3;
+
+/**
+ * The scene's two-level hierarchy against brute force: on scenes of every primitive type,
+ * instanced meshes, groups and planes, the closest hit equals the nearest over all objects
+ * asked one by one, with the same object and triangle, and visibility equals "no object
+ * blocks the segment".
+ */
+class SceneBruteForceTest {
+
+    private static final int RAYS = 3000;
+
+    @Test
+    void aSceneOfEveryPrimitiveEqualsBruteForce() {
+        check(randomScene(150, true, 1), 11);
+    }
+
+    @Test
+    void aSceneOfManyMeshInstancesEqualsBruteForce() {
+        check(randomScene(400, false, 2), 12);
+    }
+
+    @Test
+    void aSceneWithoutPlanesOrWithOnlyPlanesEqualsBruteForce() {
+        check(randomScene(60, false, 3), 13);
+        Scene planes = Scene.builder().add(new Plane(Vector3.UNIT_Z))
+                .add(new Plane(new Vector3(1, 1, 0), Transform.translation(new Vector3(3, 0, 0)))).build();
+        check(planes, 14);
+    }
+
+    @Test
+    void anEmptySceneIsValidAndNothingIsHit() {
+        Scene empty = Scene.builder().build();
+        Ray ray = new Ray(Vector3.ZERO, Vector3.UNIT_X);
+        assertFalse(empty.intersect(ray).isHit());
+        assertEquals(Double.POSITIVE_INFINITY, empty.hitDistance(ray));
+        assertFalse(empty.intersects(ray));
+        assertTrue(empty.visible(Vector3.ZERO, Vector3.UNIT_X));
+        assertEquals(0, empty.traversalCost(ray));
+        assertEquals(0, empty.getObjectCount());
+        assertEquals(null, empty.getBounds());
+    }
+
+    @Test
+    void raysStartingInsideObjectsGetTheExitHit() {
+        Scene scene = Scene.builder().add(new Sphere(2)).add(new Box(new Vector3(1, 1, 1),
+                Transform.translation(new Vector3(10, 0, 0)))).build();
+        CollisionData fromCentre = scene.intersect(new Ray(Vector3.ZERO, Vector3.UNIT_X));
+        assertEquals(2, fromCentre.getT(), 1e-15);
+        assertEquals(0, fromCentre.getObjectIndex());
+        assertFalse(fromCentre.isFrontFace());
+        CollisionData insideBox = scene.intersect(new Ray(new Vector3(10, 0, 0), Vector3.UNIT_X));
+        assertEquals(0.5, insideBox.getT(), 1e-15);
+        assertEquals(1, insideBox.getObjectIndex());
+    }
+
+    @Test
+    void manyThreadsGetTheSameAnswersAsOne() throws Exception {
+        Scene scene = randomScene(200, true, 4);
+        List<Ray> rays = rays(scene, 2000, 44);
+        double[] expected = rays.stream().mapToDouble(scene::hitDistance).toArray();
+        ExecutorService pool = Executors.newFixedThreadPool(4);
+        try {
+            List<Future<double[]>> results = new ArrayList<>();
+            for (int k = 0; k < 8; k++) {
+                results.add(pool.submit(() -> rays.stream().mapToDouble(r -> scene.intersect(r).getT()).toArray()));
+            }
+            for (Future<double[]> f : results) {
+                double[] got = f.get();
+                for (int i = 0; i < got.length; i++) {
+                    assertEquals(expected[i], got[i], "ray " + i);
+                }
+            }
+        } finally {
+            pool.shutdown();
+        }
+    }
+
+    private static void check(Scene scene, long seed) {
+        int hits = 0, blocked = 0;
+        List<Ray> rays = rays(scene, RAYS, seed);
+        for (int k = 0; k < rays.size(); k++) {
+            Ray ray = rays.get(k);
+            double expected = Double.POSITIVE_INFINITY;
+            int expectedObject = -1, ties = 0;
+            boolean anyBlocks = false;
+            for (int i = 0; i < scene.getObjectCount(); i++) {
+                Primitive p = scene.getObject(i).primitive();
+                double t = p.hitDistance(ray);
+                anyBlocks |= p.intersects(ray);
+                if (t < expected) {
+                    expected = t;
+                    expectedObject = i;
+                    ties = 0;
+                } else if (t == expected && t != Double.POSITIVE_INFINITY) {
+                    ties++;
+                }
+            }
+            CollisionData hit = scene.intersect(ray);
+            if (hit.getT() != expected) {
+                fail("ray " + k + " " + ray + ": scene t = " + hit.getT() + ", brute force t = " + expected
+                        + " (object " + expectedObject + ")");
+            }
+            assertEquals(expected, scene.hitDistance(ray), "hitDistance agrees with intersect");
+            assertEquals(anyBlocks, scene.intersects(ray), () -> "any-hit, " + ray);
+            if (hit.isHit()) {
+                hits++;
+                if (ties == 0) {
+                    assertEquals(expectedObject, hit.getObjectIndex(), () -> "object index, " + ray);
+                    CollisionData direct = scene.getObject(expectedObject).primitive().checkCollision(ray);
+                    assertEquals(direct.getPoint(), hit.getPoint());
+                    assertEquals(direct.getNormal(), hit.getNormal());
+                    if (direct.hasBarycentrics()) {
+                        assertEquals(direct.getTriangleIndex(), hit.getTriangleIndex());
+                    }
+                }
+            }
+            if (anyBlocks) {
+                blocked++;
+            }
+            Vector3 x = ray.getPosition(), y = ray.pointAt(Math.min(3, ray.getMaxDistance()));
+            boolean segmentBlocked = false;
+            for (int i = 0; i < scene.getObjectCount(); i++) {
+                segmentBlocked |= !scene.getObject(i).primitive().visible(x, y);
+            }
+            assertEquals(!segmentBlocked, scene.visible(x, y), () -> "V(x, y) for " + x + ", " + y);
+        }
+        assertTrue(hits > rays.size() / 10, "enough hits to test something: " + hits);
+        assertTrue(blocked >= hits);
+    }
+
+    private static List<Ray> rays(Scene scene, int count, long seed) {
+        AABB b = scene.getBounds();
+        Vector3 min = b == null ? new Vector3(-5, -5, -5) : b.getMin(), max = b == null ? new Vector3(5, 5, 5) : b.getMax();
+        Vector3 size = max.subtract(min);
+        SplittableRandom r = new SplittableRandom(seed);
+        List<Ray> rays = new ArrayList<>();
+        for (int k = 0; k < count; k++) {
+            Vector3 from = point(r, min.subtract(size.scale(0.2)), size.scale(1.4));
+            Vector3 to = point(r, min, size);
+            Vector3 d = to.subtract(from);
+            if (k % 7 == 0) {
+                int axis = r.nextInt(3);
+                d = axis == 0 ? Vector3.UNIT_X : axis == 1 ? Vector3.UNIT_Y : Vector3.UNIT_Z;
+            }
+            double max0 = k % 5 == 0 ? r.nextDouble() * size.magnitude() : Double.POSITIVE_INFINITY;
+            rays.add(new Ray(from, d.scale(0.5 + r.nextDouble()), max0));
+        }
+        return rays;
+    }
+
+    private static Vector3 point(SplittableRandom r, Vector3 min, Vector3 size) {
+        return new Vector3(min.x() + size.x() * r.nextDouble(), min.y() + size.y() * r.nextDouble(),
+                min.z() + size.z() * r.nextDouble());
+    }
+
+    /** Objects of every type at random TRS placements in a 40-unit cube, meshes instanced. */
+    static Scene randomScene(int objects, boolean planes, long seed) {
+        SplittableRandom r = new SplittableRandom(seed);
+        Mesh ball = sphereMesh(8, 16);
+        Mesh sheet = sheetMesh(6);
+        Scene.Builder builder = Scene.builder();
+        if (planes) {
+            builder.add(new Plane(Vector3.UNIT_Z, Transform.translation(new Vector3(0, 0, -21))));
+        }
+        for (int i = 0; i < objects; i++) {
+            Transform t = Transform.trs(new Vector3(40 * r.nextDouble() - 20, 40 * r.nextDouble() - 20,
+                    40 * r.nextDouble() - 20), EulerAngles.ofDegrees(360 * r.nextDouble(), 180 * r.nextDouble() - 90,
+                    360 * r.nextDouble()), new Vector3(0.5 + r.nextDouble(), 0.5 + r.nextDouble(), 0.5 + 2 * r.nextDouble()));
+            Primitive p = switch (r.nextInt(planes ? 10 : 3)) {
+                case 0 -> ball.withTransform(t);
+                case 1 -> sheet.withTransform(t);
+                case 2 -> new Sphere(1 + r.nextDouble(), t);
+                case 3 -> new Box(new Vector3(1, 2, 0.5), t);
+                case 4 -> new Cylinder(0.7, 2, r.nextBoolean(), t);
+                case 5 -> new Disc(1.2, t);
+                case 6 -> new Rectangle(2, 1, t);
+                case 7 -> new Triangle(new Vector3(0, 0, 0), new Vector3(2, 0, 0), new Vector3(0, 2, 1), t);
+                case 8 -> new Group(t, new Sphere(0.5, Transform.translation(new Vector3(1, 0, 0))),
+                        ball.withTransform(Transform.translation(new Vector3(-1, 0, 0))));
+                default -> new AABB(t.transformPoint(Vector3.ZERO), t.transformPoint(Vector3.ZERO).add(new Vector3(1, 1, 1)));
+            };
+            builder.add(p);
+        }
+        return builder.build();
+    }
+
+    static Mesh sphereMesh(int rings, int segments) {
+        double[] p = new double[3 * (rings + 1) * (segments + 1)];
+        for (int i = 0; i <= rings; i++) {
+            for (int j = 0; j <= segments; j++) {
+                double theta = Math.PI * i / rings, phi = 2 * Math.PI * j / segments;
+                int v = 3 * (i * (segments + 1) + j);
+                p[v] = Math.sin(theta) * Math.cos(phi);
+                p[v + 1] = Math.sin(theta) * Math.sin(phi);
+                p[v + 2] = Math.cos(theta);
+            }
+        }
+        int[] t = new int[6 * rings * segments];
+        int k = 0;
+        for (int i = 0; i < rings; i++) {
+            for (int j = 0; j < segments; j++) {
+                int a = i * (segments + 1) + j, b = a + segments + 1;
+                t[k++] = a; t[k++] = b; t[k++] = a + 1;
+                t[k++] = a + 1; t[k++] = b; t[k++] = b + 1;
+            }
+        }
+        return new Mesh(p, t);
+    }
+
+    static Mesh sheetMesh(int n) {
+        double[] p = new double[3 * (n + 1) * (n + 1)];
+        for (int i = 0; i <= n; i++) {
+            for (int j = 0; j <= n; j++) {
+                int v = 3 * (i * (n + 1) + j);
+                p[v] = (double) i / n * 2 - 1;
+                p[v + 1] = (double) j / n * 2 - 1;
+                p[v + 2] = 0.2 * Math.sin(3.0 * i / n) * Math.cos(2.0 * j / n);
+            }
+        }
+        int[] t = new int[6 * n * n];
+        int k = 0;
+        for (int i = 0; i < n; i++) {
+            for (int j = 0; j < n; j++) {
+                int a = i * (n + 1) + j, b = a + n + 1;
+                t[k++] = a; t[k++] = b; t[k++] = a + 1;
+                t[k++] = a + 1; t[k++] = b; t[k++] = b + 1;
+            }
+        }
+        return new Mesh(p, t);
+    }
+}
