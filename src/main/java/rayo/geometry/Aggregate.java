@@ -15,7 +15,7 @@ import java.util.Objects;
  * <p>Queries: the closest hit with the index of the primitive hit ({@link #intersect}),
  * its distance alone ({@link #hitDistance}), and the any-hit query for shadow rays
  * ({@link #intersects}), which stops at the first blocker. Nothing is allocated per node or
- * per primitive tested but the traversal stack; only {@code intersect} builds a
+ * per primitive tested (the stacks are per thread, {@link TraversalStack}); only {@code intersect} builds a
  * {@link CollisionData}, for the winner. Immutable and safe to share between threads.
  */
 public final class Aggregate {
@@ -85,7 +85,7 @@ public final class Aggregate {
         return data.withObjectIndex(winner[0]);
     }
 
-    /** The {@code t} of the closest hit of {@code ray}, or {@code +∞}. Allocates only the traversal stack. */
+    /** The {@code t} of the closest hit of {@code ray}, or {@code +∞}. Allocates nothing for rayo's primitives. */
     public double hitDistance(Ray ray) {
         return traverse(ray, false, null, null);
     }
@@ -136,25 +136,37 @@ public final class Aggregate {
             float[] box = tree.bounds;
             int[] links = tree.links;
             int[] order = tree.order;
-            int[] stack = new int[tree.stackSize()];
-            int top = 0, node = 0;
-            while (true) {
-                if (cost != null) {
-                    cost[0]++;
-                }
-                if (Bvh.reaches(box, node, ox, oy, oz, ix, iy, iz, negative, best)) {
-                    int meta = links[2 * node + 1];
-                    if (meta < 0) {
-                        int second = links[2 * node];
-                        if ((negative >> (-1 - meta) & 1) != 0) {
-                            stack[top++] = node + 1;
-                            node = second;
-                        } else {
-                            stack[top++] = second;
-                            node = node + 1;
+            TraversalStack stacks = TraversalStack.get();
+            int[] stack = stacks.objects;
+            double[] entries = stacks.objectEntries;
+            int top = 0;
+            int node = Bvh.entry(box, 0, ox, oy, oz, ix, iy, iz, negative, best) == Double.POSITIVE_INFINITY ? -1 : 0;
+            count(cost, 1);
+            while (node >= 0) {
+                int meta = links[2 * node + 1];
+                if (meta < 0) {
+                    // Both children's boxes: go on into the nearer, keep the farther for later.
+                    int first = node + 1, second = links[2 * node];
+                    double t1 = Bvh.entry(box, first, ox, oy, oz, ix, iy, iz, negative, best);
+                    double t2 = Bvh.entry(box, second, ox, oy, oz, ix, iy, iz, negative, best);
+                    count(cost, 2);
+                    if (t1 <= t2) {
+                        node = first;
+                        if (t2 != Double.POSITIVE_INFINITY) {
+                            stack[top] = second;
+                            entries[top++] = t2;
                         }
                         continue;
                     }
+                    if (t2 != Double.POSITIVE_INFINITY) {
+                        node = second;
+                        if (t1 != Double.POSITIVE_INFINITY) {
+                            stack[top] = first;
+                            entries[top++] = t1;
+                        }
+                        continue;
+                    }
+                } else {
                     for (int k = links[2 * node], end = k + meta; k < end; k++) {
                         int i = order[k];
                         Primitive primitive = primitives[i];
@@ -175,10 +187,15 @@ public final class Aggregate {
                         }
                     }
                 }
-                if (top == 0) {
-                    break;
+                // Pop the nearest pending node that the ray still reaches before the best hit.
+                node = -1;
+                while (top > 0) {
+                    top--;
+                    if (entries[top] <= best * Bvh.CULL_SCALE) {
+                        node = stack[top];
+                        break;
+                    }
                 }
-                node = stack[--top];
             }
         }
         if (bestIndex < 0) {
@@ -188,6 +205,12 @@ public final class Aggregate {
             winner[0] = bestIndex;
         }
         return best;
+    }
+
+    private static void count(int[] cost, int work) {
+        if (cost != null) {
+            cost[0] += work;
+        }
     }
 
     @Override

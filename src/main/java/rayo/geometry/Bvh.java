@@ -58,12 +58,14 @@ final class Bvh {
 
     /**
      * The slab test of node {@code node} (Kay and Kajiya; the near and far face of each axis
-     * chosen by the direction's sign, as pbrt does): whether the ray {@code o + t·d}, with
-     * {@code i = 1/d} and {@code negative} holding bit {@code a} when {@code d_a < 0}, meets
-     * the box at some {@code t} in {@code [0, best]}. A NaN from {@code 0·∞} counts as a miss
-     * on the x axis and as no constraint on y and z; the strict widening makes both safe.
+     * chosen by the direction's sign, as pbrt does): the distance {@code t} at which the ray
+     * {@code o + t·d}, with {@code i = 1/d} and {@code negative} holding bit {@code a} when
+     * {@code d_a < 0}, enters the box, if it meets it at some {@code t} in {@code [0, best]};
+     * otherwise {@code +∞}. The entry may be negative (the origin is inside). A NaN from
+     * {@code 0·∞} counts as a miss on the x axis and as no constraint on y and z; the strict
+     * widening of the boxes makes both safe.
      */
-    static boolean reaches(float[] box, int node, double ox, double oy, double oz, double ix, double iy, double iz,
+    static double entry(float[] box, int node, double ox, double oy, double oz, double ix, double iy, double iz,
             int negative, double best) {
         int b = 6 * node;
         int nx = b + 3 * (negative & 1), ny = b + 1 + 3 * (negative >> 1 & 1), nz = b + 2 + 3 * (negative >> 2 & 1);
@@ -83,7 +85,7 @@ final class Bvh {
         if (tz1 < t1) {
             t1 = tz1;
         }
-        return t0 <= t1 * EXIT_SCALE && t0 <= best * CULL_SCALE && t1 >= 0;
+        return t0 <= t1 * EXIT_SCALE && t0 <= best * CULL_SCALE && t1 >= 0 ? t0 : Double.POSITIVE_INFINITY;
     }
 
     /** Bit {@code a} set when direction component {@code a} is negative, from the inverse direction. */

@@ -7,7 +7,8 @@ import rayo.math.Vector3;
 /**
  * A triangle mesh, "un conjunto de triángulos", stored flat as the fast path wants: shared
  * arrays of vertex positions ({@code x, y, z} per vertex), optional vertex normals
- * ({@code x, y, z} per vertex) and UVs ({@code u, v} per vertex), and a triangle array of
+ * ({@code x, y, z} per vertex, kept in single precision: they only shade) and UVs
+ * ({@code u, v} per vertex), and a triangle array of
  * three vertex indices per triangle. No {@link Triangle} object is built per triangle.
  *
  * <p>"Para acelerar el cálculo de la intersección" the triangles are kept in a bounding
@@ -31,7 +32,8 @@ public final class Mesh extends Primitive {
 
     private final double[] positions;
     private final int[] triangles;
-    private final double[] normals;
+    /** Unit vertex normals in single precision: shading needs no more, and they are 12 bytes a vertex, not 24. */
+    private final float[] normals;
     private final double[] uvs;
     private final long[] degenerate;
     private final int degenerateCount;
@@ -235,12 +237,13 @@ public final class Mesh extends Primitive {
 
     /**
      * Walks the mesh's BVH for the ray {@code o + t·d} (local space), front to back: at an
-     * inner node the child on the ray's side of the split plane first, and a node is
-     * entered only if its box is reached before the nearest hit so far. Returns the nearest
+     * inner node both children's boxes are tested, the nearer entered first and the farther
+     * kept with its entry distance, and a kept node is dropped if the nearest hit so far
+     * comes before its box. Returns the nearest
      * {@code t ≤ maxDistance} or {@code +∞}; with {@code anyHit}, the first hit found. When
      * {@code hit} is not null it receives {@code b₁, b₂} and the triangle index; when
      * {@code cost} is not null, {@code cost[0]} counts boxes and triangles tested.
-     * Allocates only the stack of {@code depth + 1} ints.
+     * Allocates nothing: the stack is this thread's ({@link TraversalStack}).
      */
     private double traverse(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance,
             boolean anyHit, double[] hit, int[] cost) {
@@ -255,25 +258,39 @@ public final class Mesh extends Primitive {
         int[] order = tree.order;
         double[] p = positions;
         int[] tri = triangles;
-        int[] stack = new int[tree.stackSize()];
-        int top = 0, node = 0, tested = 0;
+        TraversalStack stacks = TraversalStack.get();
+        int[] stack = stacks.triangles;
+        double[] entries = stacks.triangleEntries;
         double best = maxDistance;
-        int bestTriangle = -1;
-        while (true) {
-            tested++;
-            if (Bvh.reaches(box, node, ox, oy, oz, ix, iy, iz, negative, best)) {
-                int meta = links[2 * node + 1];
-                if (meta < 0) {
-                    int second = links[2 * node];
-                    if ((negative >> (-1 - meta) & 1) != 0) {
-                        stack[top++] = node + 1;
-                        node = second;
-                    } else {
-                        stack[top++] = second;
-                        node = node + 1;
+        int bestTriangle = -1, tested = 1, top = 0, node = 0;
+        if (Bvh.entry(box, 0, ox, oy, oz, ix, iy, iz, negative, best) == Double.POSITIVE_INFINITY) {
+            node = -1;
+        }
+        while (node >= 0) {
+            int meta = links[2 * node + 1];
+            if (meta < 0) {
+                // Both children's boxes: go on into the nearer, keep the farther for later.
+                int first = node + 1, second = links[2 * node];
+                double t1 = Bvh.entry(box, first, ox, oy, oz, ix, iy, iz, negative, best);
+                double t2 = Bvh.entry(box, second, ox, oy, oz, ix, iy, iz, negative, best);
+                tested += 2;
+                if (t1 <= t2) {
+                    node = first;
+                    if (t2 != Double.POSITIVE_INFINITY) {
+                        stack[top] = second;
+                        entries[top++] = t2;
                     }
                     continue;
                 }
+                if (t2 != Double.POSITIVE_INFINITY) {
+                    node = second;
+                    if (t1 != Double.POSITIVE_INFINITY) {
+                        stack[top] = first;
+                        entries[top++] = t1;
+                    }
+                    continue;
+                }
+            } else {
                 for (int k = links[2 * node], end = k + meta; k < end; k++) {
                     int i = order[k];
                     int a = 3 * tri[3 * i], c1 = 3 * tri[3 * i + 1], c2 = 3 * tri[3 * i + 2];
@@ -290,10 +307,15 @@ public final class Mesh extends Primitive {
                     }
                 }
             }
-            if (top == 0) {
-                break;
+            // Pop the nearest pending node that the ray still reaches before the best hit.
+            node = -1;
+            while (top > 0) {
+                top--;
+                if (entries[top] <= best * Bvh.CULL_SCALE) {
+                    node = stack[top];
+                    break;
+                }
             }
-            node = stack[--top];
         }
         if (cost != null) {
             cost[0] += tested;
@@ -323,7 +345,7 @@ public final class Mesh extends Primitive {
         Vector3 geometric = e1.crossProduct(e2).normalize();
         Vector3 normal = geometric;
         if (normals != null) {
-            double[] n = normals;
+            float[] n = normals;
             normal = Triangles.interpolatedNormal(b0, b1, b2, n[3 * ia], n[3 * ia + 1], n[3 * ia + 2],
                     n[3 * ib], n[3 * ib + 1], n[3 * ib + 2], n[3 * ic], n[3 * ic + 1], n[3 * ic + 2], geometric);
         }
@@ -359,18 +381,18 @@ public final class Mesh extends Primitive {
         }
     }
 
-    private static double[] unitNormals(double[] normals) {
+    private static float[] unitNormals(double[] normals) {
         requireFinite("normal", normals, 3);
-        double[] unit = new double[normals.length];
+        float[] unit = new float[normals.length];
         for (int i = 0; i < normals.length; i += 3) {
             double x = normals[i], y = normals[i + 1], z = normals[i + 2];
             double len = Math.sqrt(x * x + y * y + z * z);
             if (!(len > 0)) {
                 throw new IllegalArgumentException("Mesh normal of vertex " + i / 3 + " is the zero vector");
             }
-            unit[i] = x / len;
-            unit[i + 1] = y / len;
-            unit[i + 2] = z / len;
+            unit[i] = (float) (x / len);
+            unit[i + 1] = (float) (y / len);
+            unit[i + 2] = (float) (z / len);
         }
         return unit;
     }
