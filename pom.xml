@@ -157,6 +157,11 @@
           <version>${joml.version}</version>
           <scope>compile</scope>
         </dependency>
+        <dependency>
+          <groupId>org.openjdk.jol</groupId>
+          <artifactId>jol-core</artifactId>
+          <version>0.17</version>
+        </dependency>
       </dependencies>
       <build>
         <!-- Its own build directory, so benchmark classes never mix with the library's. -->

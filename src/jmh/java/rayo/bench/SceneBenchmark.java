@@ -1,0 +1,111 @@
+package rayo.bench;
+
+import java.util.concurrent.TimeUnit;
+import org.openjdk.jmh.annotations.Benchmark;
+import org.openjdk.jmh.annotations.BenchmarkMode;
+import org.openjdk.jmh.annotations.Fork;
+import org.openjdk.jmh.annotations.Measurement;
+import org.openjdk.jmh.annotations.Mode;
+import org.openjdk.jmh.annotations.OperationsPerInvocation;
+import org.openjdk.jmh.annotations.OutputTimeUnit;
+import org.openjdk.jmh.annotations.Scope;
+import org.openjdk.jmh.annotations.Setup;
+import org.openjdk.jmh.annotations.State;
+import org.openjdk.jmh.annotations.Warmup;
+import rayo.geometry.CollisionData;
+import rayo.geometry.Ray;
+import rayo.scene.Scene;
+
+/**
+ * Rays per second on the lecture-scale scene ({@link LectureFixture}): closest hit for
+ * camera rays and incoherent rays, and the visibility (any-hit) query against the closest
+ * hit on the same shadow segments. The score is rays per second (one operation is one ray;
+ * each invocation walks a whole ray set). Run with {@code -t 1} and {@code -t 2} for one and
+ * two threads: the scene is shared ({@code Scope.Benchmark}), as a renderer shares it.
+ *
+ * <p>{@code hitDistance} is the allocation-free query a renderer's inner loop would use;
+ * {@code intersect} adds the winner's full {@link CollisionData} (point, normals, UV).
+ */
+@State(Scope.Benchmark)
+@BenchmarkMode(Mode.Throughput)
+@OutputTimeUnit(TimeUnit.SECONDS)
+@Fork(value = 1, jvmArgsAppend = {"-Xmx4g"})
+@Warmup(iterations = 4, time = 2)
+@Measurement(iterations = 6, time = 2)
+public class SceneBenchmark {
+
+    Scene scene;
+    Ray[] camera;
+    Ray[] incoherent;
+    Ray[] shadow;
+
+    @Setup
+    public void setUp() {
+        scene = LectureFixture.scene();
+        camera = LectureFixture.cameraRays(scene);
+        incoherent = LectureFixture.incoherentRays(scene);
+        shadow = LectureFixture.shadowRays(scene, camera);
+    }
+
+    @Benchmark
+    @OperationsPerInvocation(LectureFixture.RAYS)
+    public double closestHit_camera() {
+        return sumOfDistances(camera);
+    }
+
+    @Benchmark
+    @OperationsPerInvocation(LectureFixture.RAYS)
+    public double closestHit_cameraCollisionData() {
+        double sum = 0;
+        for (Ray ray : camera) {
+            CollisionData hit = scene.intersect(ray);
+            if (hit.isHit()) {
+                sum += hit.getT() + hit.getNormal().z() + hit.getObjectIndex();
+            }
+        }
+        return sum;
+    }
+
+    @Benchmark
+    @OperationsPerInvocation(LectureFixture.RAYS)
+    public double closestHit_incoherent() {
+        return sumOfDistances(incoherent);
+    }
+
+    /** The shadow segments by the any-hit query, which stops at the first blocker. */
+    @Benchmark
+    @OperationsPerInvocation(LectureFixture.RAYS)
+    public int visibility_anyHit() {
+        int visible = 0;
+        for (Ray ray : shadow) {
+            if (!scene.intersects(ray)) {
+                visible++;
+            }
+        }
+        return visible;
+    }
+
+    /** The same segments by the closest-hit query: what the any-hit query saves. */
+    @Benchmark
+    @OperationsPerInvocation(LectureFixture.RAYS)
+    public int visibility_closestHit() {
+        int visible = 0;
+        for (Ray ray : shadow) {
+            if (scene.hitDistance(ray) == Double.POSITIVE_INFINITY) {
+                visible++;
+            }
+        }
+        return visible;
+    }
+
+    private double sumOfDistances(Ray[] rays) {
+        double sum = 0;
+        for (Ray ray : rays) {
+            double t = scene.hitDistance(ray);
+            if (t != Double.POSITIVE_INFINITY) {
+                sum += t;
+            }
+        }
+        return sum;
+    }
+}
