@@ -8,5 +8,6 @@
 module rayo {
     exports rayo.math;
     exports rayo.geometry;
+    exports rayo.io;
     exports rayo.scene;
 }
