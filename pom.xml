@@ -82,6 +82,30 @@
     </pluginManagement>
     <plugins>
       <plugin>
+        <!--
+          Command-line programs, each a named execution: mvn -q compile exec:java@lecture-scene
+          writes the lecture's 1278-object OBJ scene to scenes/lecture/lecture.obj
+          (rayo.io.LectureScene; about 30 MB, not in the repository).
+        -->
+        <groupId>org.codehaus.mojo</groupId>
+        <artifactId>exec-maven-plugin</artifactId>
+        <version>3.6.4</version>
+        <executions>
+          <execution>
+            <id>lecture-scene</id>
+            <goals>
+              <goal>java</goal>
+            </goals>
+            <configuration>
+              <mainClass>rayo.io.LectureScene</mainClass>
+              <arguments>
+                <argument>${project.basedir}/scenes/lecture/lecture.obj</argument>
+              </arguments>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-compiler-plugin</artifactId>
         <configuration>
