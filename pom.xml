@@ -19,10 +19,21 @@
     <vecmath.version>1.5.2</vecmath.version>
     <joml.version>1.10.8</joml.version>
     <jmh.version>1.37</jmh.version>
+    <jackson.version>2.23.0</jackson.version>
   </properties>
 
-  <!-- The core needs nothing but the JDK at run time: every dependency here is test scope. -->
+  <!--
+    The core packages need nothing but the JDK at run time. The one compile-scope dependency,
+    Jackson, is used only by rayo.io (the scene-file reader; an architecture test keeps it
+    there) and is a static requirement of the module.
+  -->
   <dependencies>
+    <dependency>
+      <!-- JSON for rayo.io.SceneReader: a well-kept parser instead of a hand-written one. -->
+      <groupId>com.fasterxml.jackson.core</groupId>
+      <artifactId>jackson-databind</artifactId>
+      <version>${jackson.version}</version>
+    </dependency>
     <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>

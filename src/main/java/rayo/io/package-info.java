@@ -1,12 +1,16 @@
 /**
- * Reading geometry from files: the Wavefront OBJ reader {@link rayo.io.ObjReader}, which turns
- * each object of a file into a {@link rayo.geometry.Mesh}, and {@link rayo.io.LectureScene},
+ * Reading scenes and geometry from files: the JSON scene-file reader
+ * {@link rayo.io.SceneReader} (the format is {@code docs/scene-format.md}), the Wavefront OBJ
+ * reader {@link rayo.io.ObjReader}, which turns each object of a file into a
+ * {@link rayo.geometry.Mesh}, and {@link rayo.io.LectureScene},
  * the deterministic generator of the lecture's 1278-object scene used by the benchmarks.
  *
  * <h2>Conventions</h2>
- * Files are read whole and parsed from bytes; nothing but the JDK is used. Every problem is an
- * exception naming the file and line ({@link rayo.io.ObjFormatException}), never a
- * half-loaded result. The reader keeps OBJ's coordinates as they are (no axis swap, no
+ * Files are read whole and parsed from bytes. The OBJ reader uses nothing but the JDK; the scene
+ * reader parses JSON with Jackson (jackson-databind), the only package of rayo that does. Every
+ * problem is an exception naming the file and the place in it, the line for OBJ
+ * ({@link rayo.io.ObjFormatException}) and the JSON path for scene files
+ * ({@link rayo.io.SceneFormatException}), never a half-loaded result. The reader keeps OBJ's coordinates as they are (no axis swap, no
  * scaling) and its triangles in file order.
  */
 package rayo.io;
