@@ -5,7 +5,6 @@ import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.core.JsonStreamContext;
 import com.fasterxml.jackson.core.StreamReadFeature;
-import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.json.JsonMapper;
 import java.io.IOException;
@@ -15,6 +14,7 @@ import java.nio.file.Path;
 import java.util.ArrayDeque;
 import java.util.Deque;
 import java.util.List;
+import java.util.regex.Pattern;
 import rayo.scene.Camera;
 import rayo.scene.PointLight;
 import rayo.scene.Scene;
@@ -53,11 +53,18 @@ public final class SceneReader {
     /** The default of the camera's {@code "fov"}, the vertical field of view in degrees. */
     public static final double DEFAULT_FOV = 40;
 
-    /** Strict JSON; a repeated key and anything after the document are errors. Thread-safe once built. */
+    /** Strict JSON, a repeated key an error (anything after the document is checked in parse). Thread-safe. */
     private static final JsonMapper MAPPER = JsonMapper.builder()
             .enable(StreamReadFeature.STRICT_DUPLICATE_DETECTION)
-            .enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS)
             .build();
+
+    /** Jackson's message for a repeated key. */
+    private static final Pattern DUPLICATE = Pattern.compile("Duplicate field '(.*)'");
+    /** Jackson's "[Source: …; line: 1, column: 13]" inside a message, shown as "line 1, column 13". */
+    private static final Pattern SOURCE = Pattern.compile("\\[Source: [^;]*; line: (\\d+), column: (\\d+)\\]");
+
+    /** Jackson's advice to enable one of its features, which a scene file's author cannot do. */
+    private static final Pattern FEATURE_ADVICE = Pattern.compile(":? *\\(?(enable|disable) `[^`]*`[^)]*\\)?");
 
     private SceneReader() {
     }
@@ -96,26 +103,43 @@ public final class SceneReader {
     }
 
     private static JsonNode parse(Path file) throws IOException {
-        JsonNode root;
-        try (InputStream in = Files.newInputStream(file)) {
-            root = MAPPER.readTree(in);
+        try (InputStream in = Files.newInputStream(file); JsonParser parser = MAPPER.createParser(in)) {
+            JsonNode root = MAPPER.readTree(parser);
+            if (root == null || root.isMissingNode()) {
+                throw new SceneFormatException(file, null, "the file is empty; a scene file is a JSON object with at "
+                        + "least the key \"objects\"", null);
+            }
+            if (parser.nextToken() != null) {
+                throw new SceneFormatException(file, null, "malformed JSON" + at(parser.currentTokenLocation())
+                        + ": more JSON after the end of the scene's object", null);
+            }
+            return root;
         } catch (JsonProcessingException e) {
             throw malformed(file, e);
         }
-        if (root == null || root.isMissingNode()) {
-            throw new SceneFormatException(file, null, "the file is empty; a scene file is a JSON object with at "
-                    + "least the key \"objects\"", null);
-        }
-        return root;
     }
 
-    /** Jackson's error with its line and column, and the JSON path where the parser stood. */
+    /**
+     * Jackson's error with its line and column and the JSON path where the parser stood. The
+     * path goes into the problem ("near"), not into {@link SceneFormatException#getJsonPath()}:
+     * the parser knows the last key it read, not whether the error belongs to it or comes after.
+     */
     private static SceneFormatException malformed(Path file, JsonProcessingException e) {
         String path = e.getProcessor() instanceof JsonParser parser ? path(parser.getParsingContext()) : null;
-        JsonLocation at = e.getLocation();
-        String where = at == null || at.getLineNr() < 0 ? "" : " at line " + at.getLineNr() + ", column "
-                + at.getColumnNr();
-        return new SceneFormatException(file, path, "malformed JSON" + where + ": " + e.getOriginalMessage(), e);
+        String message = e.getOriginalMessage();
+        java.util.regex.Matcher duplicate = DUPLICATE.matcher(message);
+        if (duplicate.matches() && path != null) {
+            // Here the parser stands exactly at the repeated key.
+            return new SceneFormatException(file, path, "duplicate key " + JsonValue.quote(duplicate.group(1))
+                    + at(e.getLocation()) + "; a key may appear only once in an object", e);
+        }
+        return new SceneFormatException(file, null, "malformed JSON" + at(e.getLocation())
+                + (path == null ? "" : ", near " + path) + ": " + FEATURE_ADVICE.matcher(SOURCE.matcher(message).replaceAll("line $1, column $2")).replaceAll(""), e);
+    }
+
+    private static String at(JsonLocation location) {
+        return location == null || location.getLineNr() < 0 ? ""
+                : " at line " + location.getLineNr() + ", column " + location.getColumnNr();
     }
 
     /** The JSON path of a parser's position, {@code $.objects[2].radius}; null at the root. */

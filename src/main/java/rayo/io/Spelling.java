@@ -14,7 +14,7 @@ final class Spelling {
 
     /**
      * The candidate at the smallest Levenshtein distance from {@code word} (ignoring case),
-     * if that distance is at most 2 and less than half the word's length; otherwise null.
+     * if that distance is at most 3 and at most half the word's length; otherwise null.
      * Ties go to the earlier candidate.
      */
     static String closest(String word, Collection<String> candidates) {
@@ -28,7 +28,7 @@ final class Spelling {
                 bestDistance = d;
             }
         }
-        return bestDistance <= 2 && 2 * bestDistance < word.length() ? best : null;
+        return bestDistance <= 3 && 2 * bestDistance <= word.length() ? best : null;
     }
 
     /** The Levenshtein distance: insertions, deletions and substitutions, one row at a time. */
