@@ -95,6 +95,13 @@ final class JsonValue {
         return this;
     }
 
+    /** This object's keys, in file order. */
+    List<String> keys() {
+        List<String> keys = new ArrayList<>();
+        node.fieldNames().forEachRemaining(keys::add);
+        return keys;
+    }
+
     /** Whether this object has key {@code key} (a key given as {@code null} counts as given). */
     boolean has(String key) {
         return node.has(key);

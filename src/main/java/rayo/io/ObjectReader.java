@@ -20,9 +20,10 @@ import rayo.scene.SceneObject;
 
 /**
  * The entries of {@code "objects"}: each top-level entry becomes one {@link SceneObject}
- * (or, for a mesh with {@code "split": true}, one per OBJ object), and each entry's
- * {@code "type"} decides its primitive and its keys. Groups nest: a child is an entry of
- * any type without {@code name}, {@code color} or {@code split}, since it is part of its
+ * (or, for a mesh with {@code "split": true}, one per OBJ object, coloured by its OBJ
+ * material through {@code "materials"}), and each entry's {@code "type"} decides its
+ * primitive and its keys. Groups nest: a child is an entry of any type without
+ * {@code name}, {@code color}, {@code split} or {@code materials}, since it is part of its
  * top-level object and shaded with it.
  *
  * <p>Values the geometry constructors would refuse (a negative radius, a zero normal) are
@@ -66,17 +67,54 @@ final class ObjectReader {
             }
         }
         Vector3 color = entry.has("color") ? color(entry.get("color")) : SceneObject.DEFAULT_COLOR;
-        if (type.equals("mesh") && entry.has("split") && entry.get("split").bool()) {
-            List<SceneObject> parts = new ArrayList<>();
-            Transform transform = TransformReader.read(entry);
-            for (ObjObject part : mesh(entry).objects()) {
-                // Prefixed with the entry's own name, when it has one, so two split files stay apart.
-                String partName = entry.has("name") ? name + "/" + part.name() : part.name();
-                parts.add(new SceneObject(partName, part.mesh().withTransform(transform), color));
-            }
-            return parts;
+        boolean split = type.equals("mesh") && entry.has("split") && entry.get("split").bool();
+        if (type.equals("mesh") && entry.has("materials") && !split) {
+            throw entry.get("materials").error("materials colour the objects of a split mesh: give \"split\": true, "
+                    + "or one \"color\" for the whole mesh");
+        }
+        if (split) {
+            return split(entry, name, color);
         }
         return List.of(new SceneObject(name, primitive(entry, type), color));
+    }
+
+    /**
+     * The scene objects of a split mesh entry, one per OBJ object in file order, each an
+     * instance placed by the entry's transform, coloured by its OBJ material through
+     * {@code "materials"} or else by the entry's colour.
+     */
+    private List<SceneObject> split(JsonValue entry, String name, Vector3 color) throws SceneFormatException {
+        Transform transform = TransformReader.read(entry);
+        List<ObjObject> objects = mesh(entry).objects();
+        Map<String, Vector3> materials = new java.util.LinkedHashMap<>();
+        if (entry.has("materials")) {
+            JsonValue m = entry.get("materials").object("a map from OBJ material names to colours");
+            java.util.Set<String> used = new java.util.LinkedHashSet<>();
+            for (ObjObject part : objects) {
+                if (part.material() != null) {
+                    used.add(part.material());
+                }
+            }
+            for (String material : m.keys()) {
+                JsonValue value = m.get(material);
+                if (!used.contains(material)) {
+                    String near = Spelling.closest(material, used);
+                    throw value.error("no object of the OBJ file has the material " + JsonValue.quote(material)
+                            + (near == null ? "" : " (did you mean " + JsonValue.quote(near) + "?)")
+                            + (used.isEmpty() ? "; it has no usemtl at all" : "; its materials are "
+                            + String.join(", ", used)));
+                }
+                materials.put(material, color(value));
+            }
+        }
+        List<SceneObject> parts = new ArrayList<>(objects.size());
+        for (ObjObject part : objects) {
+            // Prefixed with the entry's own name, when it has one, so two split files stay apart.
+            String partName = entry.has("name") ? name + "/" + part.name() : part.name();
+            Vector3 partColor = part.material() == null ? color : materials.getOrDefault(part.material(), color);
+            parts.add(new SceneObject(partName, part.mesh().withTransform(transform), partColor));
+        }
+        return parts;
     }
 
     /** The primitive of a group's child, whose keys are not yet checked. */
@@ -88,8 +126,11 @@ final class ObjectReader {
                         + "are parts of one scene object, shaded in its colour");
             }
         }
-        if (entry.has("split")) {
-            throw entry.get("split").error("only a top-level mesh can be split into scene objects");
+        for (String key : List.of("split", "materials")) {
+            if (entry.has(key)) {
+                throw entry.get(key).error("only a top-level mesh can be split into scene objects (and coloured "
+                        + "by material)");
+            }
         }
         entry.object("a " + type, keys(CHILD_KEYS, type));
         return primitive(entry, type);
@@ -247,7 +288,7 @@ final class ObjectReader {
         types.put("triangle", List.of("p0", "p1", "p2", "normals", "uvs"));
         types.put("box", List.of("size"));
         types.put("aabb", List.of("min", "max"));
-        types.put("mesh", List.of("file", "normals", "split", "hint"));
+        types.put("mesh", List.of("file", "normals", "split", "materials", "hint"));
         types.put("group", List.of("children"));
         return java.util.Collections.unmodifiableMap(types);
     }

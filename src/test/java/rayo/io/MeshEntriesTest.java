@@ -134,6 +134,32 @@ class MeshEntriesTest {
     }
 
     @Test
+    void materialsColourSplitObjectsByTheirObjMaterialAndTheRestTakeTheEntrysColour() throws IOException {
+        files.write("meshes/mtl.obj", """
+                v 0 0 0
+                v 1 0 0
+                v 0 1 0
+                o a
+                usemtl copper
+                f 1 2 3
+                o b
+                usemtl jade
+                f 1 3 2
+                o c
+                usemtl copper
+                f 2 3 1
+                o d
+                usemtl rubber
+                f 3 2 1
+                """);
+        Scene s = files.read("""
+                {"objects": [{"type": "mesh", "file": "meshes/mtl.obj", "split": true, "color": [0.5, 0.5, 0.5],
+                              "materials": {"copper": [0.7, 0.4, 0.2], "jade": [0.3, 0.6, 0.4]}}]}""");
+        assertEquals(List.of(new Vector3(0.7, 0.4, 0.2), new Vector3(0.3, 0.6, 0.4), new Vector3(0.7, 0.4, 0.2),
+                new Vector3(0.5, 0.5, 0.5)), s.getObjects().stream().map(SceneObject::color).toList());
+    }
+
+    @Test
     void faceBeforeAnyObjectStatementIsNamedAfterTheFile() throws IOException {
         files.write("meshes/plain.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
         Scene s = files.read("{\"objects\": [{\"type\": \"mesh\", \"file\": \"meshes/plain.obj\", \"split\": true}]}");

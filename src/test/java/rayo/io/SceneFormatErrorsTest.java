@@ -162,7 +162,8 @@ class SceneFormatErrorsTest {
                 "$.objects[0].children[0].name: only top-level objects have a name or a colour: a group's children are "
                 + "parts of one scene object, shaded in its colour");
         files.fails(one("{\"type\": \"group\", \"children\": [{\"type\": \"mesh\", \"file\": \"m.obj\", \"split\": true}]}"),
-                "$.objects[0].children[0].split: only a top-level mesh can be split into scene objects");
+                "$.objects[0].children[0].split: only a top-level mesh can be split into scene objects (and coloured by "
+                + "material)");
         files.fails(one("{\"type\": \"group\", \"children\": []}"), "$.objects[0].children: a group needs at least one child");
         files.fails(one("{\"type\": \"group\", \"children\": [{\"type\": \"sphere\", \"radius\": 1, \"radius2\": 1}]}"),
                 "$.objects[0].children[0].radius2: unknown key \"radius2\" in a sphere (did you mean \"radius\"?); the "
@@ -266,6 +267,25 @@ class SceneFormatErrorsTest {
         files.fails(one("{\"type\": \"mesh\", \"file\": \"big.obj\", \"hint\": \"make it with: make big\"}"),
                 "$.objects[0].file: mesh file not found: " + dir.toAbsolutePath().resolve("big.obj") + "; make it with: make big");
         files.fails(one("{\"type\": \"mesh\", \"file\": \"\"}"), "$.objects[0].file: a mesh file name must not be empty");
+    }
+
+    @Test
+    void materialsAreForSplitMeshesAndNameMaterialsOfTheFile() {
+        files.write("m.obj", "o a\nusemtl copper\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no b\nusemtl jade\nf 1 3 2\n");
+        files.fails(one("{\"type\": \"mesh\", \"file\": \"m.obj\", \"materials\": {\"jade\": [0, 1, 0]}}"),
+                "$.objects[0].materials: materials colour the objects of a split mesh: give \"split\": true, or one "
+                + "\"color\" for the whole mesh");
+        files.fails(one("{\"type\": \"mesh\", \"file\": \"m.obj\", \"split\": true, \"materials\": {\"coper\": [0, 1, 0]}}"),
+                "$.objects[0].materials.coper: no object of the OBJ file has the material \"coper\" (did you mean "
+                + "\"copper\"?); its materials are copper, jade");
+        files.fails(one("{\"type\": \"mesh\", \"file\": \"m.obj\", \"split\": true, \"materials\": {\"jade\": [0, 2, 0]}}"),
+                "$.objects[0].materials.jade: a colour's components must be in [0, 1], but it is [0, 2, 0]");
+        files.fails(one("{\"type\": \"mesh\", \"file\": \"m.obj\", \"split\": true, \"materials\": []}"),
+                "$.objects[0].materials: expected a map from OBJ material names to colours (a JSON object), but found an "
+                + "array of 0 elements");
+        files.fails(one("{\"type\": \"group\", \"children\": [{\"type\": \"mesh\", \"file\": \"m.obj\", \"materials\": {}}]}"),
+                "$.objects[0].children[0].materials: only a top-level mesh can be split into scene objects (and coloured "
+                + "by material)");
     }
 
     @Test
