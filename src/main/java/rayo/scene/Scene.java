@@ -1,6 +1,9 @@
 package rayo.scene;
 
+import java.io.IOException;
+import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Locale;
 import java.util.List;
 import java.util.Objects;
 import java.util.Optional;
@@ -11,6 +14,9 @@ import rayo.geometry.Mesh;
 import rayo.geometry.Primitive;
 import rayo.geometry.Ray;
 import rayo.geometry.Visibility;
+import rayo.io.ObjObject;
+import rayo.io.ObjReader;
+import rayo.io.SceneReader;
 import rayo.math.Vector3;
 
 /**
@@ -41,6 +47,29 @@ public final class Scene {
         this.aggregate = new Aggregate(primitives);
         this.camera = builder.camera;
         this.lights = List.copyOf(builder.lights);
+    }
+
+    /**
+     * The scene in {@code file}: a JSON scene file ({@code docs/scene-format.md}, read by
+     * {@link rayo.io.SceneReader}), or a Wavefront OBJ file ({@link rayo.io.ObjReader}, smooth
+     * normals where the file has none), in which each {@code o} or {@code g} becomes one
+     * object, in file order, named after it, in {@link SceneObject#DEFAULT_COLOR}; an OBJ
+     * scene has no camera and no lights. Files whose name ends in {@code .obj} (any case)
+     * are read as OBJ, all others as JSON.
+     *
+     * @throws IOException if the file cannot be read, or is malformed; the message names the
+     *     file and the line (OBJ) or JSON path (scene file) of the problem
+     */
+    public static Scene load(Path file) throws IOException {
+        Objects.requireNonNull(file, "file");
+        if (!file.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".obj")) {
+            return SceneReader.read(file);
+        }
+        Builder builder = builder();
+        for (ObjObject object : ObjReader.read(file).objects()) {
+            builder.add(object.name(), object.mesh(), SceneObject.DEFAULT_COLOR);
+        }
+        return builder.build();
     }
 
     /** A builder for a scene made in code. */
