@@ -203,20 +203,27 @@
         <directory>${project.basedir}/target/jmh-build</directory>
         <plugins>
           <plugin>
-            <groupId>org.codehaus.mojo</groupId>
-            <artifactId>build-helper-maven-plugin</artifactId>
-            <version>3.6.0</version>
+            <!-- The library's sources without module-info.java, so that the benchmarks are compiled on the
+                 class path (javac would otherwise find the module descriptor through the source path). -->
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-resources-plugin</artifactId>
             <executions>
               <execution>
-                <id>add-jmh-sources</id>
+                <id>copy-main-sources-for-jmh</id>
                 <phase>generate-sources</phase>
                 <goals>
-                  <goal>add-source</goal>
+                  <goal>copy-resources</goal>
                 </goals>
                 <configuration>
-                  <sources>
-                    <source>src/jmh/java</source>
-                  </sources>
+                  <outputDirectory>${project.build.directory}/main-sources</outputDirectory>
+                  <resources>
+                    <resource>
+                      <directory>src/main/java</directory>
+                      <excludes>
+                        <exclude>module-info.java</exclude>
+                      </excludes>
+                    </resource>
+                  </resources>
                 </configuration>
               </execution>
             </executions>
@@ -225,14 +232,10 @@
             <groupId>org.apache.maven.plugins</groupId>
             <artifactId>maven-compiler-plugin</artifactId>
             <configuration>
-              <excludes>
-                <exclude>module-info.java</exclude>
-              </excludes>
-              <!-- javac still finds module-info.java through the source path; let the module read the class path. -->
-              <compilerArgs combine.children="append">
-                <arg>--add-reads</arg>
-                <arg>rayo=ALL-UNNAMED</arg>
-              </compilerArgs>
+              <compileSourceRoots combine.self="override">
+                <compileSourceRoot>${project.build.directory}/main-sources</compileSourceRoot>
+                <compileSourceRoot>${project.basedir}/src/jmh/java</compileSourceRoot>
+              </compileSourceRoots>
               <annotationProcessorPaths>
                 <path>
                   <groupId>org.openjdk.jmh</groupId>

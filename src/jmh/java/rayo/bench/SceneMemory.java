@@ -15,7 +15,8 @@ import rayo.scene.SceneObject;
  * degenerate flags, BVH nodes and leaf order), and for the whole scene (plus the top-level
  * hierarchy and the scene objects). Distinct meshes are counted once.
  *
- * <p>Run: {@code java -cp target/benchmarks.jar rayo.bench.SceneMemory}.
+ * <p>Run: {@code java -Djdk.attach.allowAttachSelf=true -Djol.magicFieldOffset=true -cp target/benchmarks.jar rayo.bench.SceneMemory}
+ * (the first flag lets JOL read the JVM's layout, the second lets it measure records).
  */
 public final class SceneMemory {
 
@@ -35,7 +36,8 @@ public final class SceneMemory {
         GraphLayout meshLayout = GraphLayout.parseInstance(meshes.keySet().toArray());
         long meshBytes = meshLayout.totalSize();
         long sceneBytes = GraphLayout.parseInstance(scene).totalSize();
-        System.out.println(meshLayout.toFootprint());
+        String footprint = meshLayout.toFootprint();
+        System.out.println(footprint.substring(footprint.indexOf("footprint:") + "footprint:".length()).strip());
         System.out.printf("%d objects, %d meshes, %,d triangles%n", scene.getObjectCount(), meshes.size(), triangles);
         System.out.printf("meshes + their BVHs: %,d bytes = %.1f bytes per triangle%n", meshBytes,
                 (double) meshBytes / triangles);

@@ -9,10 +9,13 @@ package rayo.geometry;
  * into {@value #BINS} equal slabs along the axis where their extent is largest. For each of
  * the {@code BINS − 1} planes between bins, the cost of splitting there is
  * <pre>
- * C(split) = C_trav + (A_L·n_L + A_R·n_R) / A        (C_trav = 1/2, one primitive test = 1)
+ * C(split) = C_trav + (A_L·n_L + A_R·n_R) / A        (C_trav = 1, one primitive test = 1)
  * </pre>
  * and the cheapest plane is taken, unless a leaf, of cost {@code n}, is cheaper and
- * {@code n ≤ }{@value #MAX_LEAF}. Nodes too large for a leaf that have no useful plane (all
+ * {@code n ≤ }{@value #MAX_LEAF}. {@code C_trav = 1} because here a node costs about what a
+ * triangle costs: each is one slab or Möller–Trumbore test on doubles. Nodes of fewer than
+ * {@value #MIN_SPLIT} primitives are leaves without pricing: below that a split saves less
+ * than it costs, and the nodes it adds are memory (32 bytes each). Nodes too large for a leaf that have no useful plane (all
  * centroids in one bin) are halved by position, and so are nodes below depth
  * {@value #MAX_SAH_DEPTH}, which bounds the depth at {@code MAX_SAH_DEPTH + log₂ n} whatever
  * the input.
@@ -25,8 +28,9 @@ final class BvhBuilder {
 
     static final int BINS = 16;
     static final int MAX_LEAF = 8;
+    static final int MIN_SPLIT = 5;
     static final int MAX_SAH_DEPTH = 48;
-    private static final double TRAVERSAL_COST = 0.5;
+    private static final double TRAVERSAL_COST = 1;
 
     private final double[] boxes;
     private final double[] centroids;
@@ -90,7 +94,7 @@ final class BvhBuilder {
         }
         setBounds(node, bx0, by0, bz0, bx1, by1, bz1);
         int n = end - start;
-        if (n == 1) {
+        if (n < MIN_SPLIT) {
             return leaf(node, start, n);
         }
         double ex = cx1 - cx0, ey = cy1 - cy0, ez = cz1 - cz0;
