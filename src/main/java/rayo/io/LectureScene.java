@@ -15,7 +15,7 @@ import java.util.SplittableRandom;
 
 /**
  * The lecture's example scene at full scale, as one Wavefront OBJ file: <b>1278 objects and
- * 465,348 triangles, 29.5 MB</b> ("1278 objetos, 465k triángulos"), generated from a fixed
+ * 465,084 triangles, 29.1 MB</b> ("1278 objetos, 465k triángulos"), generated from a fixed
  * seed, so the same file comes out byte for byte every time, on every JVM.
  *
  * <p>Run {@code mvn -q compile exec:java@lecture-scene} (or {@link #main}) to write
@@ -24,11 +24,12 @@ import java.util.SplittableRandom;
  *
  * <h2>What is in it</h2>
  * Z is up. Object 0 is the ground, a flat 104 × 104 square at {@code z = 0} of
- * 107 × 107 quads. On it, one object per cell of a 36 × 36 grid over the 100 × 100 square
+ * 95 × 95 quads. On it, one object per cell of a 36 × 36 grid over the 100 × 100 square
  * centred on the origin (1277 of the 1296 cells, chosen by the seed; each object jittered in
- * its cell and turned about Z): UV spheres (radius 0.44–1, 10–25 segments), tori lying flat,
+ * its cell and turned about Z): UV spheres (radius 0.44–1, 10–24 segments), tori lying flat,
  * rocks (icosahedra subdivided one to three times and displaced by seeded sine waves),
- * fluted twisted columns up to 10 high, and vases (surfaces of revolution with a polygon cap).
+ * fluted columns up to 10 high, twisted by 18°–63° (with enough layers that no quad folds),
+ * and vases (surfaces of revolution with a polygon cap).
  * Each object has a {@code usemtl} (names defined in the {@code .mtl} written beside it).
  *
  * <h2>Index forms, so a loader is exercised</h2>
@@ -54,7 +55,7 @@ public final class LectureScene {
 
     private static final double AREA = 100;
     private static final double GROUND_SIZE = 104;
-    private static final int GROUND_DIVISIONS = 107;
+    private static final int GROUND_DIVISIONS = 95;
     private static final int POSITION_DECIMALS = 5;
     private static final int DECIMALS = 4;
 
@@ -78,7 +79,7 @@ public final class LectureScene {
 
     /** One object of the plan: everything needed to build it, and its triangle count. */
     record Item(String name, Kind kind, String material, Form form, boolean relative, double x, double y,
-            double angle, double size, double height, int a, int b, long seed, int triangles) {
+            double angle, double size, double height, double twist, int a, int b, long seed, int triangles) {
     }
 
     private LectureScene() {
@@ -143,7 +144,7 @@ public final class LectureScene {
         SplittableRandom random = new SplittableRandom(SEED);
         List<Item> items = new ArrayList<>(objects);
         int ground = Math.max(2, (int) Math.round(GROUND_DIVISIONS * Math.sqrt(objects / (double) OBJECTS)));
-        items.add(new Item("ground", Kind.GROUND, "ground", Form.V_VT_VN, false, 0, 0, 0, GROUND_SIZE, 0, ground,
+        items.add(new Item("ground", Kind.GROUND, "ground", Form.V_VT_VN, false, 0, 0, 0, GROUND_SIZE, 0, 0, ground,
                 ground, random.nextLong(), LectureShapes.groundTriangles(ground)));
         int shapes = objects - 1;
         int side = (int) Math.ceil(Math.sqrt(shapes));
@@ -176,30 +177,33 @@ public final class LectureScene {
             long seed = r.nextLong();
             Item item;
             if (pick < 0.25) {
-                int n = 10 + r.nextInt(16);
+                int n = 10 + r.nextInt(15);
                 item = new Item("sphere_" + index, Kind.SPHERE, material, form, relative, x, y, angle, size, 2 * size,
-                        n, n / 2, seed, LectureShapes.sphereTriangles(n, n / 2));
+                        0, n, n / 2, seed, LectureShapes.sphereTriangles(n, n / 2));
             } else if (pick < 0.45) {
-                int a = 14 + r.nextInt(17), b = 6 + r.nextInt(5);
-                item = new Item("torus_" + index, Kind.TORUS, material, form, relative, x, y, angle, size, 0, a, b,
+                int a = 14 + r.nextInt(15), b = 6 + r.nextInt(5);
+                item = new Item("torus_" + index, Kind.TORUS, material, form, relative, x, y, angle, size, 0, 0, a, b,
                         seed, LectureShapes.torusTriangles(a, b));
             } else if (pick < 0.70) {
                 double u = r.nextDouble();
                 int level = u < 0.3 ? 1 : u < 0.92 ? 2 : 3;
-                item = new Item("rock_" + index, Kind.ROCK, material, form, relative, x, y, angle, size, 0, level, 0,
+                item = new Item("rock_" + index, Kind.ROCK, material, form, relative, x, y, angle, size, 0, 0, level, 0,
                         seed, LectureShapes.rockTriangles(level));
             } else if (pick < 0.85) {
                 double u = r.nextDouble();
                 double height = 2 + 8 * u * u;
                 int lobes = 5 + r.nextInt(4);
-                int n = 4 * lobes, layers = 2 + (int) Math.round(height);
+                int n = 4 * lobes;
+                double twist = r.nextDouble(0.1, 0.35) * Math.PI;
+                // At most π/n of twist per layer (half a column of vertices), so no quad folds over.
+                int layers = Math.max(2 + (int) Math.round(height), (int) Math.ceil(twist * n / Math.PI));
                 item = new Item("column_" + index, Kind.COLUMN, material, form, relative, x, y, angle, size * 0.8,
-                        height, n, layers, seed, LectureShapes.latheTriangles(n, layers, lobes));
+                        height, twist, n, layers, seed, LectureShapes.latheTriangles(n, layers, lobes));
             } else {
                 double height = r.nextDouble(1.2, 3.5);
                 int n = 12 + r.nextInt(13), layers = 6 + r.nextInt(7);
-                item = new Item("vase_" + index, Kind.VASE, material, form, relative, x, y, angle, size, height, n,
-                        layers, seed, LectureShapes.latheTriangles(n, layers, 0));
+                item = new Item("vase_" + index, Kind.VASE, material, form, relative, x, y, angle, size, height, 0,
+                        n, layers, seed, LectureShapes.latheTriangles(n, layers, 0));
             }
             items.add(item);
         }
@@ -220,8 +224,8 @@ public final class LectureScene {
             case COLUMN -> {
                 double rho = item.size();
                 double[] profile = {rho, rho * 0.94, rho * 0.88};
-                yield LectureShapes.lathe(profile, item.height(), item.a(), item.b(), r.nextDouble(0.4, 1.6) * Math.PI,
-                        item.a() / 4, r.nextDouble(0.06, 0.14));
+                yield LectureShapes.lathe(profile, item.height(), item.a(), item.b(), item.twist(), item.a() / 4,
+                        r.nextDouble(0.06, 0.14));
             }
             case VASE -> {
                 double rho = item.size();

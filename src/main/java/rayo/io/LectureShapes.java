@@ -64,7 +64,7 @@ final class LectureShapes {
             double phi = TAU * i / a;
             double cp = StrictMath.cos(phi), sp = StrictMath.sin(phi);
             for (int j = 0; j <= b; j++) {
-                double psi = TAU * j / b;
+                double psi = TAU * j / b - StrictMath.PI / 2; // j = 0 at the bottom, touching z = 0
                 double cq = StrictMath.cos(psi), sq = StrictMath.sin(psi);
                 double ring = major + minor * cq;
                 mesh.vertex(ring * cp, ring * sp, minor + minor * sq, cq * cp, cq * sp, sq, (double) i / a,
