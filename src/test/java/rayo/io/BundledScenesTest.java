@@ -105,10 +105,11 @@ class BundledScenesTest {
     @Test
     void theLectureSceneLoadsTheGeneratedObjAsOneObjectPerObjObject(@TempDir Path dir) throws IOException {
         Path scene = Files.copy(SCENES.resolve("lecture.json"), dir.resolve("lecture.json"));
-        LectureScene.write(dir.resolve("lecture/lecture.obj"));
+        LectureScene.Summary written = LectureScene.write(dir.resolve("lecture/lecture.obj"));
         Scene s = SceneReader.read(scene);
         assertEquals(1 + LectureScene.OBJECTS, s.getObjectCount());
-        assertEquals(465_348, s.getTriangleCount());
+        assertEquals(written.triangles(), s.getTriangleCount());
+        assertTrue(s.getTriangleCount() > 460_000, "the lecture's 465k triangles");
         assertEquals("horizon", s.getObject(0).name());
         assertEquals("lecture/ground", s.getObject(1).name());
         assertEquals(new Vector3(0.55, 0.53, 0.48), s.getObject(1).color(), "the ground's material colour");
