@@ -19,10 +19,31 @@
     <vecmath.version>1.5.2</vecmath.version>
     <joml.version>1.10.8</joml.version>
     <jmh.version>1.37</jmh.version>
+    <picocli.version>4.7.7</picocli.version>
+    <progressbar.version>0.10.2</progressbar.version>
   </properties>
 
-  <!-- The core needs nothing but the JDK at run time: every dependency here is test scope. -->
+  <!--
+    The core (rayo.math, rayo.geometry, rayo.scene) needs nothing but the JDK at run time. The
+    two compile dependencies serve only the command-line renderer, rayo.render.Render; they are
+    optional, so a project that depends on rayo does not inherit them, and the module descriptor
+    reads them with "requires static". Every other dependency is test scope.
+  -->
   <dependencies>
+    <dependency>
+      <!-- Command-line options, help and errors of rayo.render.Render. -->
+      <groupId>info.picocli</groupId>
+      <artifactId>picocli</artifactId>
+      <version>${picocli.version}</version>
+      <optional>true</optional>
+    </dependency>
+    <dependency>
+      <!-- The terminal progress bar of rayo.render.Render (brings jline-terminal). -->
+      <groupId>me.tongfei</groupId>
+      <artifactId>progressbar</artifactId>
+      <version>${progressbar.version}</version>
+      <optional>true</optional>
+    </dependency>
     <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
@@ -46,6 +67,16 @@
   </dependencies>
 
   <build>
+    <resources>
+      <resource>
+        <directory>src/main/resources</directory>
+      </resource>
+      <resource>
+        <!-- Only these files get ${project.version} and the like filled in (the renderer's version). -->
+        <directory>src/main/filtered-resources</directory>
+        <filtering>true</filtering>
+      </resource>
+    </resources>
     <pluginManagement>
       <plugins>
         <plugin>
@@ -77,6 +108,11 @@
           <groupId>org.apache.maven.plugins</groupId>
           <artifactId>maven-clean-plugin</artifactId>
           <version>3.4.0</version>
+        </plugin>
+        <plugin>
+          <groupId>org.codehaus.mojo</groupId>
+          <artifactId>exec-maven-plugin</artifactId>
+          <version>3.6.4</version>
         </plugin>
       </plugins>
     </pluginManagement>
@@ -124,6 +160,18 @@
             </configuration>
           </execution>
         </executions>
+      </plugin>
+      <plugin>
+        <!--
+          mvn -q compile exec:java renders scenes/showcase.json to showcase.png: the plugin-level
+          configuration is the default of every exec:java run. Other arguments go in exec.args,
+          for example -Dexec.args="scenes/other.json -o other.png" (options as in Render's help).
+        -->
+        <groupId>org.codehaus.mojo</groupId>
+        <artifactId>exec-maven-plugin</artifactId>
+        <configuration>
+          <mainClass>rayo.render.Render</mainClass>
+        </configuration>
       </plugin>
     </plugins>
   </build>

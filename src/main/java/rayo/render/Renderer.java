@@ -1,0 +1,252 @@
+package rayo.render;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.concurrent.ThreadFactory;
+import java.util.concurrent.atomic.AtomicInteger;
+import rayo.geometry.CollisionData;
+import rayo.geometry.Ray;
+import rayo.math.Vector3;
+import rayo.scene.Camera;
+import rayo.scene.Scene;
+
+/**
+ * Renders a {@link Scene} into a {@link Picture}, one primary ray through the centre of each
+ * pixel, {@code camera.ray(x + 0.5, y + 0.5, width, height)}.
+ *
+ * <p>The camera is the scene's own, or {@link DefaultFraming#frame} of its bounds when it
+ * has none. What a pixel shows depends on the {@link RenderMode}; in shaded mode it is
+ * <pre>
+ * pixel = Srgb.toByte(toneMap(exposure · L))   per channel, L from {@link Lambert}
+ * </pre>
+ * and the background colour where the ray misses.
+ *
+ * <p><b>Threads.</b> Each row is one task on a fixed pool of {@code options.threads()}
+ * threads. A pixel depends only on its own ray, and each task writes only its own row, so
+ * the picture is the same bit for bit whatever the number of threads; the modes that
+ * normalise (depth, cost) do it after every row is done. The scene is only read, as
+ * {@code Scene} allows from many threads.
+ */
+public final class Renderer {
+
+    private final RenderOptions options;
+
+    public Renderer(RenderOptions options) {
+        this.options = Objects.requireNonNull(options, "options");
+    }
+
+    public RenderOptions getOptions() {
+        return options;
+    }
+
+    /** {@link #render(Scene, ProgressListener)} without progress reports. */
+    public Rendering render(Scene scene) {
+        return render(scene, ProgressListener.NONE);
+    }
+
+    /**
+     * Renders {@code scene}, telling {@code progress} as rows finish.
+     *
+     * @throws RuntimeException whatever a query of the scene threw, as it was thrown
+     */
+    public Rendering render(Scene scene, ProgressListener progress) {
+        Objects.requireNonNull(scene, "scene");
+        Objects.requireNonNull(progress, "progress");
+        long start = System.nanoTime();
+        Frame frame = new Frame(scene, options);
+        long shadowRays = runRows(frame, progress);
+        int[] rgb = frame.finish();
+        long nanos = System.nanoTime() - start;
+        long pixels = (long) options.width() * options.height();
+        RenderStats stats = new RenderStats(options.width(), options.height(), options.threads(), nanos, pixels,
+                shadowRays, frame.meanCost(), frame.maxCost());
+        return new Rendering(new Picture(options.width(), options.height(), rgb), stats);
+    }
+
+    /** Runs every row of {@code frame} on the pool; returns the shadow rays cast. */
+    private long runRows(Frame frame, ProgressListener progress) {
+        int height = options.height();
+        AtomicInteger finished = new AtomicInteger();
+        ExecutorService pool = Executors.newFixedThreadPool(options.threads(), new WorkerThreads());
+        try {
+            List<Future<Long>> rows = new ArrayList<>(height);
+            for (int y = 0; y < height; y++) {
+                int row = y;
+                rows.add(pool.submit(() -> {
+                    long shadow = frame.renderRow(row);
+                    progress.rowsFinished(finished.incrementAndGet(), height);
+                    return shadow;
+                }));
+            }
+            long shadowRays = 0;
+            for (Future<Long> row : rows) {
+                shadowRays += row.get();
+            }
+            return shadowRays;
+        } catch (ExecutionException e) {
+            Throwable cause = e.getCause();
+            if (cause instanceof RuntimeException r) {
+                throw r;
+            }
+            if (cause instanceof Error error) {
+                throw error;
+            }
+            throw new IllegalStateException(cause);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException("the render was interrupted", e);
+        } finally {
+            pool.shutdownNow();
+        }
+    }
+
+    /** The per-render state: camera, shader and the arrays the rows write. */
+    private static final class Frame {
+
+        private final Scene scene;
+        private final RenderOptions options;
+        private final Camera camera;
+        private final Lambert lambert;
+        private final int width;
+        private final int[] rgb;
+        /** Depth mode: the distance of each pixel's hit, +∞ for a miss. */
+        private final double[] depth;
+        /** Cost mode: each pixel's traversal cost. */
+        private final int[] cost;
+
+        Frame(Scene scene, RenderOptions options) {
+            this.scene = scene;
+            this.options = options;
+            this.width = options.width();
+            this.camera = scene.getCamera()
+                    .orElseGet(() -> DefaultFraming.frame(scene.getBounds(), options.width(), options.height()));
+            this.lambert = new Lambert(scene, options.ambient());
+            int pixels = options.width() * options.height();
+            this.rgb = new int[pixels];
+            this.depth = options.mode() == RenderMode.DEPTH ? new double[pixels] : null;
+            this.cost = options.mode() == RenderMode.COST ? new int[pixels] : null;
+        }
+
+        /** Renders row {@code y}; returns the shadow rays it cast. */
+        long renderRow(int y) {
+            long shadowRays = 0;
+            double[] radiance = new double[3];
+            for (int x = 0; x < width; x++) {
+                int i = y * width + x;
+                Ray ray = camera.ray(x + 0.5, y + 0.5, width, options.height());
+                switch (options.mode()) {
+                    case SHADED -> {
+                        CollisionData hit = scene.intersect(ray);
+                        if (hit.isHit()) {
+                            shadowRays += lambert.shade(hit, ray, radiance);
+                            rgb[i] = encode(radiance);
+                        } else {
+                            rgb[i] = options.background();
+                        }
+                    }
+                    case NORMALS -> {
+                        CollisionData hit = scene.intersect(ray);
+                        rgb[i] = hit.isHit() ? normalColour(hit.getNormal()) : 0;
+                    }
+                    case DEPTH -> depth[i] = scene.intersect(ray).getT();
+                    case COST -> cost[i] = scene.traversalCost(ray);
+                    default -> throw new AssertionError(options.mode());
+                }
+            }
+            return shadowRays;
+        }
+
+        /** {@code toByte(toneMap(exposure·L))} per channel, packed. */
+        private int encode(double[] radiance) {
+            ToneMap map = options.toneMap();
+            double k = options.exposure();
+            int r = Srgb.toByte(map.apply(k * radiance[0]));
+            int g = Srgb.toByte(map.apply(k * radiance[1]));
+            int b = Srgb.toByte(map.apply(k * radiance[2]));
+            return (r << 16) | (g << 8) | b;
+        }
+
+        /** The finished picture: depth and cost are normalised here, once every row is in. */
+        int[] finish() {
+            if (depth != null) {
+                normaliseDepth();
+            }
+            if (cost != null) {
+                int max = maxCost();
+                for (int i = 0; i < cost.length; i++) {
+                    rgb[i] = HeatRamp.rgb(max == 0 ? 0 : (double) cost[i] / max);
+                }
+            }
+            return rgb;
+        }
+
+        private void normaliseDepth() {
+            double near = Double.POSITIVE_INFINITY;
+            double far = Double.NEGATIVE_INFINITY;
+            for (double t : depth) {
+                if (t < Double.POSITIVE_INFINITY) {
+                    near = Math.min(near, t);
+                    far = Math.max(far, t);
+                }
+            }
+            double range = far - near;
+            for (int i = 0; i < depth.length; i++) {
+                double t = depth[i];
+                if (t == Double.POSITIVE_INFINITY) {
+                    rgb[i] = 0;
+                } else {
+                    int grey = Srgb.linearByte(range > 0 ? (far - t) / range : 1);
+                    rgb[i] = grey * 0x010101;
+                }
+            }
+        }
+
+        double meanCost() {
+            if (cost == null) {
+                return Double.NaN;
+            }
+            long sum = 0;
+            for (int c : cost) {
+                sum += c;
+            }
+            return (double) sum / cost.length;
+        }
+
+        int maxCost() {
+            if (cost == null) {
+                return -1;
+            }
+            int max = 0;
+            for (int c : cost) {
+                max = Math.max(max, c);
+            }
+            return max;
+        }
+
+        /** {@code (n + 1)/2} per channel, without gamma. */
+        private static int normalColour(Vector3 n) {
+            int r = Srgb.linearByte((n.x() + 1) / 2);
+            int g = Srgb.linearByte((n.y() + 1) / 2);
+            int b = Srgb.linearByte((n.z() + 1) / 2);
+            return (r << 16) | (g << 8) | b;
+        }
+    }
+
+    /** Daemon workers, so an abandoned render never keeps the JVM alive; named for thread dumps. */
+    private static final class WorkerThreads implements ThreadFactory {
+
+        private final AtomicInteger count = new AtomicInteger();
+
+        @Override
+        public Thread newThread(Runnable task) {
+            Thread thread = new Thread(task, "rayo-render-" + count.incrementAndGet());
+            thread.setDaemon(true);
+            return thread;
+        }
+    }
+}
