@@ -63,7 +63,7 @@ public final class Render implements Callable<Integer> {
     private int height;
 
     @Option(names = "--mode", paramLabel = "MODE", defaultValue = "shaded", converter = ModeConverter.class,
-            description = "shaded (Lambert, hard shadows), normals (outward normal as (n+1)/2), depth (near white,"
+            description = "shaded (Lambert, hard shadows), normals (outward normal as (n+1)/2), depth (1/distance: near white,"
                     + " far black) or cost (BVH work per ray as a heat map); default: ${DEFAULT-VALUE}.")
     private RenderMode mode;
 

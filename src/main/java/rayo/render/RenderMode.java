@@ -15,10 +15,13 @@ import java.util.stream.Collectors;
  *     The outward normal, not the facing one, so that a surface seen from its back (an
  *     inverted mesh, the underside of a plane) shows a different colour; misses are black.
  * <li>{@link #DEPTH}: the distance {@code t} to the hit (the primary rays are unit, so
- *     {@code t} is the distance from the eye) as grey {@code (t_max − t)/(t_max − t_min)}
- *     with {@code t_min}, {@code t_max} the picture's nearest and farthest hits: near is
- *     white, far black, written without gamma. Misses are black, as far as the farthest
- *     hit; a picture whose hits are all at one distance is white where it hits.
+ *     {@code t} is the distance from the eye) as the grey
+ *     {@code (1/t − 1/t_max)/(1/t_min − 1/t_max)}, with {@code t_min} and {@code t_max} the
+ *     picture's nearest and farthest hits: near is white, far black, written without gamma.
+ *     Linear in the inverse distance (as a z-buffer stores it), not in {@code t}: a ground
+ *     plane running to the horizon puts {@code t_max} thousands of units away, and a grey
+ *     linear in {@code t} would show every object in the same white. Misses are black, as
+ *     far as the farthest hit; a picture whose hits are all at one distance is white there.
  * <li>{@link #COST}: the scene's {@code traversalCost(ray)} (bounding boxes plus primitives
  *     tested by the closest-hit query) divided by the picture's maximum, through the heat
  *     ramp of {@link HeatRamp}; misses have a cost too and are shown like hits.

@@ -185,6 +185,7 @@ public final class Renderer {
             return rgb;
         }
 
+        /** Grey {@code (1/t − 1/t_max)/(1/t_min − 1/t_max)}, as {@link RenderMode#DEPTH} explains. */
         private void normaliseDepth() {
             double near = Double.POSITIVE_INFINITY;
             double far = Double.NEGATIVE_INFINITY;
@@ -194,13 +195,15 @@ public final class Renderer {
                     far = Math.max(far, t);
                 }
             }
-            double range = far - near;
+            double nearInverse = 1 / near;
+            double farInverse = 1 / far;
+            double range = nearInverse - farInverse;
             for (int i = 0; i < depth.length; i++) {
                 double t = depth[i];
                 if (t == Double.POSITIVE_INFINITY) {
                     rgb[i] = 0;
                 } else {
-                    int grey = Srgb.linearByte(range > 0 ? (far - t) / range : 1);
+                    int grey = Srgb.linearByte(range > 0 ? (1 / t - farInverse) / range : 1);
                     rgb[i] = grey * 0x010101;
                 }
             }

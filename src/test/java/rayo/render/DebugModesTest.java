@@ -72,7 +72,8 @@ class DebugModesTest {
                 assertEquals(0, grey, "a miss is black");
                 continue;
             }
-            assertEquals((int) Math.round(255 * (farthest - t[i]) / (farthest - nearest)), grey & 0xFF);
+            double inverse = (1 / t[i] - 1 / farthest) / (1 / nearest - 1 / farthest);
+            assertEquals((int) Math.round(255 * inverse), grey & 0xFF, "grey linear in 1/t");
             for (int j = 0; j < pixels; j += 7) {
                 if (t[j] < t[i]) {
                     compared++;
