@@ -211,6 +211,20 @@
         <directory>${project.basedir}/target/jmh-build</directory>
         <plugins>
           <plugin>
+            <!-- Sets ${info.picocli:picocli:jar} and the like to the jars' paths, for the module path below. -->
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-dependency-plugin</artifactId>
+            <version>3.8.1</version>
+            <executions>
+              <execution>
+                <id>jar-paths</id>
+                <goals>
+                  <goal>properties</goal>
+                </goals>
+              </execution>
+            </executions>
+          </plugin>
+          <plugin>
             <groupId>org.codehaus.mojo</groupId>
             <artifactId>build-helper-maven-plugin</artifactId>
             <version>3.6.0</version>
@@ -240,6 +254,9 @@
               <compilerArgs combine.children="append">
                 <arg>--add-reads</arg>
                 <arg>rayo=ALL-UNNAMED</arg>
+                <!-- The descriptor's "requires static" modules must still resolve: the renderer's tools. -->
+                <arg>--module-path</arg>
+                <arg>${info.picocli:picocli:jar}${path.separator}${me.tongfei:progressbar:jar}${path.separator}${org.jline:jline-terminal:jar}</arg>
               </compilerArgs>
               <annotationProcessorPaths>
                 <path>
@@ -263,6 +280,14 @@
                 <configuration>
                   <outputFile>${project.basedir}/target/benchmarks.jar</outputFile>
                   <createDependencyReducedPom>false</createDependencyReducedPom>
+                  <artifactSet>
+                    <!-- The command-line renderer's tools: no benchmark needs them. -->
+                    <excludes>
+                      <exclude>info.picocli:*</exclude>
+                      <exclude>me.tongfei:*</exclude>
+                      <exclude>org.jline:*</exclude>
+                    </excludes>
+                  </artifactSet>
                   <transformers>
                     <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
                       <mainClass>org.openjdk.jmh.Main</mainClass>
