@@ -19,17 +19,26 @@
     <vecmath.version>1.5.2</vecmath.version>
     <joml.version>1.10.8</joml.version>
     <jmh.version>1.37</jmh.version>
+    <jackson.version>2.23.0</jackson.version>
     <picocli.version>4.7.7</picocli.version>
     <progressbar.version>0.10.2</progressbar.version>
   </properties>
 
   <!--
-    The core (rayo.math, rayo.geometry, rayo.scene) needs nothing but the JDK at run time. The
-    two compile dependencies serve only the command-line renderer, rayo.render.Render; they are
-    optional, so a project that depends on rayo does not inherit them, and the module descriptor
-    reads them with "requires static". Every other dependency is test scope.
+    The core packages need nothing but the JDK at run time. Jackson is used only by rayo.io (the
+    scene-file reader; an architecture test keeps it there) and is a static requirement of the
+    module. picocli and progressbar serve only the command-line renderer, rayo.render.Render:
+    they are optional, so a project that depends on rayo does not inherit them, and the module
+    descriptor reads them with "requires static" (an architecture test keeps them in
+    rayo.render). Every other dependency is test scope.
   -->
   <dependencies>
+    <dependency>
+      <!-- JSON for rayo.io.SceneReader: a well-kept parser instead of a hand-written one. -->
+      <groupId>com.fasterxml.jackson.core</groupId>
+      <artifactId>jackson-databind</artifactId>
+      <version>${jackson.version}</version>
+    </dependency>
     <dependency>
       <!-- Command-line options, help and errors of rayo.render.Render. -->
       <groupId>info.picocli</groupId>
@@ -118,6 +127,37 @@
     </pluginManagement>
     <plugins>
       <plugin>
+        <!--
+          Command-line programs. The plugin-level configuration is the default of every
+          exec:java run: mvn -q compile exec:java renders scenes/showcase.json to showcase.png
+          (rayo.render.Render; other arguments go in exec.args, for example
+          -Dexec.args="scenes/meshes.json -o meshes.png", options as in Render's help).
+          Each other program is a named execution: mvn -q compile exec:java@lecture-scene
+          writes the lecture's 1278-object OBJ scene to scenes/lecture/lecture.obj
+          (rayo.io.LectureScene; about 30 MB, not in the repository).
+        -->
+        <groupId>org.codehaus.mojo</groupId>
+        <artifactId>exec-maven-plugin</artifactId>
+        <version>3.6.4</version>
+        <configuration>
+          <mainClass>rayo.render.Render</mainClass>
+        </configuration>
+        <executions>
+          <execution>
+            <id>lecture-scene</id>
+            <goals>
+              <goal>java</goal>
+            </goals>
+            <configuration>
+              <mainClass>rayo.io.LectureScene</mainClass>
+              <arguments>
+                <argument>${project.basedir}/scenes/lecture/lecture.obj</argument>
+              </arguments>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-compiler-plugin</artifactId>
         <configuration>
@@ -161,18 +201,6 @@
           </execution>
         </executions>
       </plugin>
-      <plugin>
-        <!--
-          mvn -q compile exec:java renders scenes/showcase.json to showcase.png: the plugin-level
-          configuration is the default of every exec:java run. Other arguments go in exec.args,
-          for example -Dexec.args="scenes/other.json -o other.png" (options as in Render's help).
-        -->
-        <groupId>org.codehaus.mojo</groupId>
-        <artifactId>exec-maven-plugin</artifactId>
-        <configuration>
-          <mainClass>rayo.render.Render</mainClass>
-        </configuration>
-      </plugin>
     </plugins>
   </build>
 
@@ -204,6 +232,11 @@
           <artifactId>joml</artifactId>
           <version>${joml.version}</version>
           <scope>compile</scope>
+        </dependency>
+        <dependency>
+          <groupId>org.openjdk.jol</groupId>
+          <artifactId>jol-core</artifactId>
+          <version>0.17</version>
         </dependency>
       </dependencies>
       <build>
@@ -254,9 +287,9 @@
               <compilerArgs combine.children="append">
                 <arg>--add-reads</arg>
                 <arg>rayo=ALL-UNNAMED</arg>
-                <!-- The descriptor's "requires static" modules must still resolve: the renderer's tools. -->
+                <!-- The descriptor's "requires static" modules must still resolve: Jackson and the renderer's tools. -->
                 <arg>--module-path</arg>
-                <arg>${info.picocli:picocli:jar}${path.separator}${me.tongfei:progressbar:jar}${path.separator}${org.jline:jline-terminal:jar}</arg>
+                <arg>${com.fasterxml.jackson.core:jackson-databind:jar}${path.separator}${com.fasterxml.jackson.core:jackson-core:jar}${path.separator}${com.fasterxml.jackson.core:jackson-annotations:jar}${path.separator}${info.picocli:picocli:jar}${path.separator}${me.tongfei:progressbar:jar}${path.separator}${org.jline:jline-terminal:jar}</arg>
               </compilerArgs>
               <annotationProcessorPaths>
                 <path>
