@@ -20,12 +20,17 @@
     <joml.version>1.10.8</joml.version>
     <jmh.version>1.37</jmh.version>
     <jackson.version>2.23.0</jackson.version>
+    <picocli.version>4.7.7</picocli.version>
+    <progressbar.version>0.10.2</progressbar.version>
   </properties>
 
   <!--
-    The core packages need nothing but the JDK at run time. The one compile-scope dependency,
-    Jackson, is used only by rayo.io (the scene-file reader; an architecture test keeps it
-    there) and is a static requirement of the module.
+    The core packages need nothing but the JDK at run time. Jackson is used only by rayo.io (the
+    scene-file reader; an architecture test keeps it there) and is a static requirement of the
+    module. picocli and progressbar serve only the command-line renderer, rayo.render.Render:
+    they are optional, so a project that depends on rayo does not inherit them, and the module
+    descriptor reads them with "requires static" (an architecture test keeps them in
+    rayo.render). Every other dependency is test scope.
   -->
   <dependencies>
     <dependency>
@@ -33,6 +38,20 @@
       <groupId>com.fasterxml.jackson.core</groupId>
       <artifactId>jackson-databind</artifactId>
       <version>${jackson.version}</version>
+    </dependency>
+    <dependency>
+      <!-- Command-line options, help and errors of rayo.render.Render. -->
+      <groupId>info.picocli</groupId>
+      <artifactId>picocli</artifactId>
+      <version>${picocli.version}</version>
+      <optional>true</optional>
+    </dependency>
+    <dependency>
+      <!-- The terminal progress bar of rayo.render.Render (brings jline-terminal). -->
+      <groupId>me.tongfei</groupId>
+      <artifactId>progressbar</artifactId>
+      <version>${progressbar.version}</version>
+      <optional>true</optional>
     </dependency>
     <dependency>
       <groupId>org.junit.jupiter</groupId>
@@ -57,6 +76,16 @@
   </dependencies>
 
   <build>
+    <resources>
+      <resource>
+        <directory>src/main/resources</directory>
+      </resource>
+      <resource>
+        <!-- Only these files get ${project.version} and the like filled in (the renderer's version). -->
+        <directory>src/main/filtered-resources</directory>
+        <filtering>true</filtering>
+      </resource>
+    </resources>
     <pluginManagement>
       <plugins>
         <plugin>
@@ -89,18 +118,30 @@
           <artifactId>maven-clean-plugin</artifactId>
           <version>3.4.0</version>
         </plugin>
+        <plugin>
+          <groupId>org.codehaus.mojo</groupId>
+          <artifactId>exec-maven-plugin</artifactId>
+          <version>3.6.4</version>
+        </plugin>
       </plugins>
     </pluginManagement>
     <plugins>
       <plugin>
         <!--
-          Command-line programs, each a named execution: mvn -q compile exec:java@lecture-scene
+          Command-line programs. The plugin-level configuration is the default of every
+          exec:java run: mvn -q compile exec:java renders scenes/showcase.json to showcase.png
+          (rayo.render.Render; other arguments go in exec.args, for example
+          -Dexec.args="scenes/meshes.json -o meshes.png", options as in Render's help).
+          Each other program is a named execution: mvn -q compile exec:java@lecture-scene
           writes the lecture's 1278-object OBJ scene to scenes/lecture/lecture.obj
           (rayo.io.LectureScene; about 30 MB, not in the repository).
         -->
         <groupId>org.codehaus.mojo</groupId>
         <artifactId>exec-maven-plugin</artifactId>
         <version>3.6.4</version>
+        <configuration>
+          <mainClass>rayo.render.Render</mainClass>
+        </configuration>
         <executions>
           <execution>
             <id>lecture-scene</id>
@@ -258,6 +299,14 @@
                 <configuration>
                   <outputFile>${project.basedir}/target/benchmarks.jar</outputFile>
                   <createDependencyReducedPom>false</createDependencyReducedPom>
+                  <artifactSet>
+                    <!-- The command-line renderer's tools: no benchmark needs them. -->
+                    <excludes>
+                      <exclude>info.picocli:*</exclude>
+                      <exclude>me.tongfei:*</exclude>
+                      <exclude>org.jline:*</exclude>
+                    </excludes>
+                  </artifactSet>
                   <transformers>
                     <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
                       <mainClass>org.openjdk.jmh.Main</mainClass>
