@@ -388,7 +388,8 @@ final class ObjParser {
         int i = pos;
         while (i < end) {
             byte c = b[i];
-            if (c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == 0x0B
+            // Every delimiter is at most ' ' or a backslash: one comparison for the usual byte.
+            if ((c <= ' ' && (c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == 0x0B))
                     || (c == '\\' && continuation(i) > 0)) {
                 break;
             }
