@@ -218,21 +218,29 @@ final class BvhBuilder {
         nodeBounds[o + 5] = above(z1);
     }
 
-    /** The float one step below the largest float ≤ {@code d}: strictly below {@code d}. */
+    /**
+     * The float one step below the largest float ≤ {@code d}: strictly below {@code d}. Near
+     * zero that step would give a subnormal float ({@code nextDown(0) = −1.4e−45}), and
+     * converting a subnormal to double costs a microcode assist of a hundred cycles or more
+     * on x86 — on every box test of every box touching a coordinate plane. So a bound that
+     * would be subnormal is moved out to {@code −Float.MIN_NORMAL} instead, still below.
+     */
     static float below(double d) {
         float f = (float) d;
         if (f > d) {
             f = Math.nextDown(f);
         }
-        return Math.nextDown(f);
+        f = Math.nextDown(f);
+        return Math.abs(f) < Float.MIN_NORMAL ? -Float.MIN_NORMAL : f;
     }
 
-    /** The float one step above the smallest float ≥ {@code d}: strictly above {@code d}. */
+    /** The float one step above the smallest float ≥ {@code d}: strictly above it; never subnormal (see {@link #below}). */
     static float above(double d) {
         float f = (float) d;
         if (f < d) {
             f = Math.nextUp(f);
         }
-        return Math.nextUp(f);
+        f = Math.nextUp(f);
+        return Math.abs(f) < Float.MIN_NORMAL ? Float.MIN_NORMAL : f;
     }
 }
