@@ -106,8 +106,8 @@ public final class Mesh extends Primitive {
         double x0 = Double.POSITIVE_INFINITY, y0 = x0, z0 = x0, x1 = -x0, y1 = -x0, z1 = -x0;
         for (int index : this.triangles) {
             int v = 3 * index;
-            x0 = Math.min(x0, positions[v]); y0 = Math.min(y0, positions[v + 1]); z0 = Math.min(z0, positions[v + 2]);
-            x1 = Math.max(x1, positions[v]); y1 = Math.max(y1, positions[v + 1]); z1 = Math.max(z1, positions[v + 2]);
+            x0 = BvhBuilder.min(x0, positions[v]); y0 = BvhBuilder.min(y0, positions[v + 1]); z0 = BvhBuilder.min(z0, positions[v + 2]);
+            x1 = BvhBuilder.max(x1, positions[v]); y1 = BvhBuilder.max(y1, positions[v + 1]); z1 = BvhBuilder.max(z1, positions[v + 2]);
         }
         this.bounds = new AABB(x0, y0, z0, x1, y1, z1);
         this.bvh = buildBvh();
@@ -126,8 +126,8 @@ public final class Mesh extends Primitive {
             ids[k++] = tri;
             int a = 3 * triangles[3 * tri], b = 3 * triangles[3 * tri + 1], c = 3 * triangles[3 * tri + 2];
             for (int axis = 0; axis < 3; axis++) {
-                boxes[6 * tri + axis] = Math.min(p[a + axis], Math.min(p[b + axis], p[c + axis]));
-                boxes[6 * tri + 3 + axis] = Math.max(p[a + axis], Math.max(p[b + axis], p[c + axis]));
+                boxes[6 * tri + axis] = BvhBuilder.min(p[a + axis], BvhBuilder.min(p[b + axis], p[c + axis]));
+                boxes[6 * tri + 3 + axis] = BvhBuilder.max(p[a + axis], BvhBuilder.max(p[b + axis], p[c + axis]));
             }
         }
         return ids.length == 0 ? null : BvhBuilder.build(boxes, ids);
