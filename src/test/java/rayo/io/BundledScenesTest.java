@@ -24,6 +24,7 @@ import rayo.geometry.Primitive;
 import rayo.math.Vector3;
 import rayo.scene.Camera;
 import rayo.scene.Scene;
+import rayo.scene.SceneBruteForceTest;
 import rayo.scene.SceneObject;
 
 /** The scene files in {@code scenes/}: each loads, has what it promises, and its camera sees it all. */
@@ -119,6 +120,8 @@ class BundledScenesTest {
         // The camera sees the whole field, objects up to 10 high on the 100 × 100 square.
         assertInView(s.getCamera().orElseThrow(), new AABB(new Vector3(-52, -52, 0), new Vector3(52, 52, 10)), "field");
         assertInView(s.getCamera().orElseThrow(), s.getObject(1).primitive().getWorldBounds(), "ground");
+        // The two-level BVH answers as asking all 1279 objects one by one.
+        SceneBruteForceTest.check(s, SceneBruteForceTest.cameraAndRandomRays(s, 1200, 31));
     }
 
     /** Whether every corner of {@code box} projects into a 4:3 picture of {@code camera}. */

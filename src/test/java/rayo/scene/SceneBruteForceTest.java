@@ -35,7 +35,7 @@ import rayo.math.Vector3;
  * asked one by one, with the same object and triangle, and visibility equals "no object
  * blocks the segment".
  */
-class SceneBruteForceTest {
+public class SceneBruteForceTest {
 
     private static final int RAYS = 3000;
 
@@ -105,9 +105,41 @@ class SceneBruteForceTest {
         }
     }
 
+    @Test
+    void theBundledScenesEqualBruteForce() throws java.io.IOException {
+        for (String name : new String[] {"showcase.json", "meshes.json"}) {
+            Scene scene = Scene.load(java.nio.file.Path.of("scenes", name));
+            check(scene, cameraAndRandomRays(scene, 1500, 21));
+        }
+    }
+
+    /**
+     * Rays for a bundled scene: a grid of its camera's primary rays (what a picture asks) and
+     * as many random rays through its bounds.
+     */
+    public static List<Ray> cameraAndRandomRays(Scene scene, int count, long seed) {
+        List<Ray> rays = new ArrayList<>(rays(scene, count / 2, seed));
+        Camera camera = scene.getCamera().orElseThrow();
+        int side = (int) Math.ceil(Math.sqrt(count / 2.0));
+        for (int y = 0; y < side; y++) {
+            for (int x = 0; x < side; x++) {
+                rays.add(camera.ray((x + 0.5) * 800.0 / side, (y + 0.5) * 600.0 / side, 800, 600));
+            }
+        }
+        return rays;
+    }
+
     private static void check(Scene scene, long seed) {
+        check(scene, rays(scene, RAYS, seed));
+    }
+
+    /**
+     * Asserts that on every ray the scene's closest hit, distance, any-hit answer and
+     * visibility equal those of asking every object one by one, with the same object (and
+     * triangle) unless two objects tie.
+     */
+    public static void check(Scene scene, List<Ray> rays) {
         int hits = 0, blocked = 0;
-        List<Ray> rays = rays(scene, RAYS, seed);
         for (int k = 0; k < rays.size(); k++) {
             Ray ray = rays.get(k);
             double expected = Double.POSITIVE_INFINITY;
