@@ -275,14 +275,15 @@ public final class Mesh extends Primitive {
                 double t2 = Bvh.entry(box, second, ox, oy, oz, ix, iy, iz, negative, best);
                 tested += 2;
                 if (t1 <= t2) {
-                    node = first;
-                    if (t2 != Double.POSITIVE_INFINITY) {
-                        stack[top] = second;
-                        entries[top++] = t2;
+                    if (t1 != Double.POSITIVE_INFINITY) { // (both +∞ means both missed)
+                        node = first;
+                        if (t2 != Double.POSITIVE_INFINITY) {
+                            stack[top] = second;
+                            entries[top++] = t2;
+                        }
+                        continue;
                     }
-                    continue;
-                }
-                if (t2 != Double.POSITIVE_INFINITY) {
+                } else {
                     node = second;
                     if (t1 != Double.POSITIVE_INFINITY) {
                         stack[top] = first;
