@@ -25,7 +25,9 @@ import rayo.scene.Scene;
  *     the ground) and directions uniform on the sphere: each one goes its own way;</li>
  * <li><b>shadow</b>: for every camera ray that hits, the segment from its hit point to the
  *     scene's first light, as the renderer's visibility test builds it
- *     ({@link Visibility#shadowRay}), repeated in order up to the same number of rays.</li>
+ *     ({@link Visibility#shadowRay}), repeated in order up to the same number of rays;</li>
+ * <li><b>blocked</b>: those of the shadow segments that something blocks (points in shadow),
+ *     likewise repeated.</li>
  * </ul>
  */
 final class LectureFixture {
@@ -72,6 +74,24 @@ final class LectureFixture {
                     Math.max(0.01, b.getMin().z()) + b.getSize().z() * random.nextDouble());
             double z = 2 * random.nextDouble() - 1, phi = 2 * Math.PI * random.nextDouble(), s = Math.sqrt(1 - z * z);
             rays[i] = new Ray(o, new Vector3(s * Math.cos(phi), s * Math.sin(phi), z));
+        }
+        return rays;
+    }
+
+    /** The shadow segments that something blocks (the points in shadow), cycled to {@link #RAYS}. */
+    static Ray[] blockedShadowRays(Scene scene, Ray[] shadowRays) {
+        Ray[] rays = new Ray[RAYS];
+        int n = 0;
+        for (int i = 0; i < RAYS && i < shadowRays.length; i++) {
+            if (scene.intersects(shadowRays[i])) {
+                rays[n++] = shadowRays[i];
+            }
+        }
+        if (n == 0) {
+            throw new IllegalStateException("no shadow segment is blocked");
+        }
+        for (int i = n; i < rays.length; i++) {
+            rays[i] = rays[i - n];
         }
         return rays;
     }

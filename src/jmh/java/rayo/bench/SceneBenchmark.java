@@ -38,6 +38,7 @@ public class SceneBenchmark {
     Ray[] camera;
     Ray[] incoherent;
     Ray[] shadow;
+    Ray[] blocked;
 
     @Setup
     public void setUp() {
@@ -45,6 +46,7 @@ public class SceneBenchmark {
         camera = LectureFixture.cameraRays(scene);
         incoherent = LectureFixture.incoherentRays(scene);
         shadow = LectureFixture.shadowRays(scene, camera);
+        blocked = LectureFixture.blockedShadowRays(scene, shadow);
     }
 
     @Benchmark
@@ -91,6 +93,32 @@ public class SceneBenchmark {
     public int visibility_closestHit() {
         int visible = 0;
         for (Ray ray : shadow) {
+            if (scene.hitDistance(ray) == Double.POSITIVE_INFINITY) {
+                visible++;
+            }
+        }
+        return visible;
+    }
+
+    /** The blocked segments alone by the any-hit query: here it can stop early. */
+    @Benchmark
+    @OperationsPerInvocation(LectureFixture.RAYS)
+    public int visibilityBlocked_anyHit() {
+        int visible = 0;
+        for (Ray ray : blocked) {
+            if (!scene.intersects(ray)) {
+                visible++;
+            }
+        }
+        return visible;
+    }
+
+    /** The blocked segments by the closest-hit query. */
+    @Benchmark
+    @OperationsPerInvocation(LectureFixture.RAYS)
+    public int visibilityBlocked_closestHit() {
+        int visible = 0;
+        for (Ray ray : blocked) {
             if (scene.hitDistance(ray) == Double.POSITIVE_INFINITY) {
                 visible++;
             }
