@@ -113,6 +113,20 @@ public final class Aggregate {
      * {@code cost} is not null.
      */
     private double traverse(Ray ray, boolean anyHit, int[] winner, int[] cost) {
+        TraversalStack stacks = TraversalStack.get();
+        if (stacks.objectsInUse) {
+            // A query from inside a query (a student's primitive that asks a scene): its own stack.
+            return walk(ray, anyHit, winner, cost, new int[TraversalStack.SIZE], new double[TraversalStack.SIZE]);
+        }
+        stacks.objectsInUse = true;
+        try {
+            return walk(ray, anyHit, winner, cost, stacks.objects, stacks.objectEntries);
+        } finally {
+            stacks.objectsInUse = false;
+        }
+    }
+
+    private double walk(Ray ray, boolean anyHit, int[] winner, int[] cost, int[] stack, double[] entries) {
         double ox = ray.ox, oy = ray.oy, oz = ray.oz, dx = ray.dx, dy = ray.dy, dz = ray.dz;
         double best = ray.maxDistance;
         int bestIndex = -1;
@@ -136,9 +150,6 @@ public final class Aggregate {
             float[] box = tree.bounds;
             int[] links = tree.links;
             int[] order = tree.order;
-            TraversalStack stacks = TraversalStack.get();
-            int[] stack = stacks.objects;
-            double[] entries = stacks.objectEntries;
             int top = 0;
             int node = Bvh.entry(box, 0, ox, oy, oz, ix, iy, iz, negative, best) == Double.POSITIVE_INFINITY ? -1 : 0;
             count(cost, 1);

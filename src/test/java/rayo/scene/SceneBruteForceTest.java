@@ -12,6 +12,7 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
 import rayo.geometry.AABB;
 import rayo.geometry.Box;
 import rayo.geometry.CollisionData;
@@ -55,6 +56,40 @@ public class SceneBruteForceTest {
         Scene planes = Scene.builder().add(new Plane(Vector3.UNIT_Z))
                 .add(new Plane(new Vector3(1, 1, 0), Transform.translation(new Vector3(3, 0, 0)))).build();
         check(planes, 14);
+    }
+
+    /** A student's primitive that answers by asking a scene of its own: a query inside a query. */
+    static final class SceneInside extends Primitive {
+        private final Scene inner;
+
+        SceneInside(Scene inner, Transform transform) {
+            super(transform);
+            this.inner = inner;
+        }
+
+        @Override
+        protected CollisionData localCheckCollision(Ray localRay) {
+            CollisionData hit = inner.intersect(localRay);
+            return hit.isHit() ? new CollisionData(this, hit.getT(), hit.getNormal()) : CollisionData.noCollision();
+        }
+
+        @Override
+        public AABB getLocalBounds() {
+            return inner.getBounds();
+        }
+    }
+
+    @Test
+    @Timeout(60) // sharing the walk's stack with the inner query loops forever: fail, do not hang
+    void aPrimitiveThatQueriesASceneInsideASceneQueryGetsTheRightAnswers() {
+        Scene inner = randomScene(30, false, 5);
+        Scene.Builder outer = Scene.builder();
+        SplittableRandom r = new SplittableRandom(6);
+        for (int i = 0; i < 40; i++) {
+            outer.add(new SceneInside(inner, Transform.trs(new Vector3(200 * r.nextDouble(), 200 * r.nextDouble(), 0),
+                    EulerAngles.ofDegrees(360 * r.nextDouble(), 0, 0), new Vector3(1, 1, 1))));
+        }
+        check(outer.build(), 15);
     }
 
     @Test
