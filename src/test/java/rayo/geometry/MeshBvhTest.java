@@ -29,9 +29,9 @@ class MeshBvhTest {
     static Stream<Arguments> meshes() {
         return Stream.of(
                 Arguments.of("random soup", soup(600, 1, 7)),
-                Arguments.of("closed sphere", sphere(24, 48, 1)),
-                Arguments.of("flat grid in z = 0", grid(40, 0)),
-                Arguments.of("far from the origin", offset(sphere(12, 24, 3), 1e6)),
+                Arguments.of("closed sphere", TestMeshes.sphere(24, 48, 1)),
+                Arguments.of("flat grid in z = 0", TestMeshes.grid(40, (x, y) -> 0)),
+                Arguments.of("far from the origin", offset(TestMeshes.sphere(12, 24, 3), 1e6)),
                 Arguments.of("with degenerate triangles", withDegenerates(soup(300, 1, 11))),
                 Arguments.of("identical triangles", identical(50)),
                 Arguments.of("exponentially spaced", exponential(200)),
@@ -79,7 +79,7 @@ class MeshBvhTest {
 
     @Test
     void theCostCountsBoxesAndTriangles() {
-        Mesh mesh = sphere(24, 48, 1);
+        Mesh mesh = TestMeshes.sphere(24, 48, 1);
         Ray miss = new Ray(new Vector3(5, 5, 5), new Vector3(1, 0, 0));
         assertEquals(1, mesh.traversalCost(miss), "a ray away from the root box tests one box");
         Ray through = new Ray(new Vector3(0.01, 0.02, 5), new Vector3(0, 0, -1));
@@ -223,53 +223,6 @@ class MeshBvhTest {
                 p[9 * i + 3 * c + 1] = cy + size * (r.nextDouble() - 0.5);
                 p[9 * i + 3 * c + 2] = cz + size * (r.nextDouble() - 0.5);
                 t[3 * i + c] = 3 * i + c;
-            }
-        }
-        return new Mesh(p, t);
-    }
-
-    static Mesh sphere(int rings, int segments, double radius) {
-        int vertices = (rings + 1) * (segments + 1);
-        double[] p = new double[3 * vertices];
-        for (int i = 0; i <= rings; i++) {
-            double theta = Math.PI * i / rings;
-            for (int j = 0; j <= segments; j++) {
-                double phi = 2 * Math.PI * j / segments;
-                int v = 3 * (i * (segments + 1) + j);
-                p[v] = radius * Math.sin(theta) * Math.cos(phi);
-                p[v + 1] = radius * Math.sin(theta) * Math.sin(phi);
-                p[v + 2] = radius * Math.cos(theta);
-            }
-        }
-        int[] t = new int[6 * rings * segments];
-        int k = 0;
-        for (int i = 0; i < rings; i++) {
-            for (int j = 0; j < segments; j++) {
-                int a = i * (segments + 1) + j, b = a + segments + 1;
-                t[k++] = a; t[k++] = b; t[k++] = a + 1;
-                t[k++] = a + 1; t[k++] = b; t[k++] = b + 1;
-            }
-        }
-        return new Mesh(p, t); // the pole rows are degenerate (repeated positions): kept and flagged
-    }
-
-    static Mesh grid(int n, double z) {
-        double[] p = new double[3 * (n + 1) * (n + 1)];
-        for (int i = 0; i <= n; i++) {
-            for (int j = 0; j <= n; j++) {
-                int v = 3 * (i * (n + 1) + j);
-                p[v] = i;
-                p[v + 1] = j;
-                p[v + 2] = z;
-            }
-        }
-        int[] t = new int[6 * n * n];
-        int k = 0;
-        for (int i = 0; i < n; i++) {
-            for (int j = 0; j < n; j++) {
-                int a = i * (n + 1) + j, b = a + n + 1;
-                t[k++] = a; t[k++] = b; t[k++] = a + 1;
-                t[k++] = a + 1; t[k++] = b; t[k++] = b + 1;
             }
         }
         return new Mesh(p, t);

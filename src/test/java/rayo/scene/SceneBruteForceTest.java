@@ -25,6 +25,7 @@ import rayo.geometry.Primitive;
 import rayo.geometry.Ray;
 import rayo.geometry.Rectangle;
 import rayo.geometry.Sphere;
+import rayo.geometry.TestMeshes;
 import rayo.geometry.Triangle;
 import rayo.math.EulerAngles;
 import rayo.math.Transform;
@@ -253,8 +254,9 @@ public class SceneBruteForceTest {
     /** Objects of every type at random TRS placements in a 40-unit cube, meshes instanced. */
     static Scene randomScene(int objects, boolean planes, long seed) {
         SplittableRandom r = new SplittableRandom(seed);
-        Mesh ball = sphereMesh(8, 16);
-        Mesh sheet = sheetMesh(6);
+        Mesh ball = TestMeshes.sphere(8, 16, 1);
+        // A wavy 6 × 6 sheet: not flat, not closed.
+        Mesh sheet = TestMeshes.grid(6, (i, j) -> 0.6 * Math.sin(3.0 * i / 6) * Math.cos(2.0 * j / 6));
         Scene.Builder builder = Scene.builder();
         if (planes) {
             builder.add(new Plane(Vector3.UNIT_Z, Transform.translation(new Vector3(0, 0, -21))));
@@ -279,50 +281,5 @@ public class SceneBruteForceTest {
             builder.add(p);
         }
         return builder.build();
-    }
-
-    static Mesh sphereMesh(int rings, int segments) {
-        double[] p = new double[3 * (rings + 1) * (segments + 1)];
-        for (int i = 0; i <= rings; i++) {
-            for (int j = 0; j <= segments; j++) {
-                double theta = Math.PI * i / rings, phi = 2 * Math.PI * j / segments;
-                int v = 3 * (i * (segments + 1) + j);
-                p[v] = Math.sin(theta) * Math.cos(phi);
-                p[v + 1] = Math.sin(theta) * Math.sin(phi);
-                p[v + 2] = Math.cos(theta);
-            }
-        }
-        int[] t = new int[6 * rings * segments];
-        int k = 0;
-        for (int i = 0; i < rings; i++) {
-            for (int j = 0; j < segments; j++) {
-                int a = i * (segments + 1) + j, b = a + segments + 1;
-                t[k++] = a; t[k++] = b; t[k++] = a + 1;
-                t[k++] = a + 1; t[k++] = b; t[k++] = b + 1;
-            }
-        }
-        return new Mesh(p, t);
-    }
-
-    static Mesh sheetMesh(int n) {
-        double[] p = new double[3 * (n + 1) * (n + 1)];
-        for (int i = 0; i <= n; i++) {
-            for (int j = 0; j <= n; j++) {
-                int v = 3 * (i * (n + 1) + j);
-                p[v] = (double) i / n * 2 - 1;
-                p[v + 1] = (double) j / n * 2 - 1;
-                p[v + 2] = 0.2 * Math.sin(3.0 * i / n) * Math.cos(2.0 * j / n);
-            }
-        }
-        int[] t = new int[6 * n * n];
-        int k = 0;
-        for (int i = 0; i < n; i++) {
-            for (int j = 0; j < n; j++) {
-                int a = i * (n + 1) + j, b = a + n + 1;
-                t[k++] = a; t[k++] = b; t[k++] = a + 1;
-                t[k++] = a + 1; t[k++] = b; t[k++] = b + 1;
-            }
-        }
-        return new Mesh(p, t);
     }
 }
