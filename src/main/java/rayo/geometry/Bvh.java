@@ -46,7 +46,7 @@ final class Bvh {
     final float[] bounds;
     final int[] links;
     final int[] order;
-    /** The longest path from the root to a leaf, in edges: a traversal stack needs this many slots. */
+    /** The longest path from the root to a leaf, in edges: a walk keeps at most this many nodes pending. */
     final int depth;
 
     Bvh(float[] bounds, int[] links, int[] order, int depth) {
@@ -93,17 +93,8 @@ final class Bvh {
         return (ix < 0 ? 1 : 0) | (iy < 0 ? 2 : 0) | (iz < 0 ? 4 : 0);
     }
 
+    /** The number of nodes. */
     int nodeCount() {
         return links.length / 2;
-    }
-
-    /** The size of the traversal stack: one slot per level, plus one. */
-    int stackSize() {
-        return depth + 1;
-    }
-
-    /** Bytes held by the node and order arrays (array headers left out). */
-    long payloadBytes() {
-        return 4L * bounds.length + 4L * links.length + 4L * order.length;
     }
 }
