@@ -156,7 +156,8 @@ public final class Aggregate {
             while (node >= 0) {
                 int meta = links[2 * node + 1];
                 if (meta < 0) {
-                    // Both children's boxes: go on into the nearer, keep the farther for later.
+                    // Both children's boxes: go on into the nearer, keep the farther for later. (The same
+                    // descent as Mesh.traverse, kept inline in both walks: each is one hot loop.)
                     int first = node + 1, second = links[2 * node];
                     double t1 = Bvh.entry(box, first, ox, oy, oz, ix, iy, iz, negative, best);
                     double t2 = Bvh.entry(box, second, ox, oy, oz, ix, iy, iz, negative, best);

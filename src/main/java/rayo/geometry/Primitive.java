@@ -125,7 +125,9 @@ public abstract class Primitive {
 
     /**
      * {@link #intersects(Ray)} for a ray given by its components in the parent space; see
-     * {@link #hitDistance(double, double, double, double, double, double, double)}.
+     * {@link #hitDistance(double, double, double, double, double, double, double)}, whose
+     * world-to-local dispatch this repeats on purpose: one shared method with an any-hit flag
+     * measured 15 % slower through a {@link Group} (one more level to inline per child).
      */
     final boolean intersects(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance) {
         if (identity) {
