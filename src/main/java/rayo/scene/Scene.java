@@ -10,6 +10,7 @@ import java.util.Optional;
 import rayo.geometry.AABB;
 import rayo.geometry.Aggregate;
 import rayo.geometry.CollisionData;
+import rayo.geometry.Group;
 import rayo.geometry.Mesh;
 import rayo.geometry.Primitive;
 import rayo.geometry.Ray;
@@ -142,12 +143,24 @@ public final class Scene {
         return lights;
     }
 
-    /** The number of triangles in the scene's meshes, each instance counted. */
+    /** The number of triangles in the scene's meshes (those inside groups too), each instance counted. */
     public long getTriangleCount() {
         long count = 0;
         for (SceneObject object : objects) {
-            if (object.primitive() instanceof Mesh mesh) {
-                count += mesh.getTriangleCount();
+            count += triangles(object.primitive());
+        }
+        return count;
+    }
+
+    /** The triangles of a mesh, or of the meshes inside a group, however deep. */
+    private static long triangles(Primitive primitive) {
+        if (primitive instanceof Mesh mesh) {
+            return mesh.getTriangleCount();
+        }
+        long count = 0;
+        if (primitive instanceof Group group) {
+            for (Primitive child : group.getChildren()) {
+                count += triangles(child);
             }
         }
         return count;

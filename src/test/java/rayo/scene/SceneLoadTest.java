@@ -66,6 +66,17 @@ class SceneLoadTest {
     }
 
     @Test
+    void theTriangleCountIncludesMeshesInsideGroupsAndEveryInstance() {
+        Mesh quad = new Mesh(new double[] {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}, new int[] {0, 1, 2, 0, 2, 3});
+        Scene scene = Scene.builder()
+                .add(quad)
+                .add(new rayo.geometry.Group(rayo.math.Transform.identity(), quad.withTransform(
+                        rayo.math.Transform.translation(new Vector3(2, 0, 0))), new rayo.geometry.Sphere(1)))
+                .build();
+        assertEquals(4, scene.getTriangleCount());
+    }
+
+    @Test
     void aJsonFileIsReadAsASceneFile() throws IOException {
         Path json = dir.resolve("one.json");
         Files.writeString(json, "{\"objects\": [{\"type\": \"sphere\", \"radius\": 2}]}");
