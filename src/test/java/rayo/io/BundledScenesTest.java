@@ -69,7 +69,7 @@ class BundledScenesTest {
     void theMeshesSceneInstancesOneFileInTwoNormalsModes() throws IOException {
         Scene scene = SceneReader.read(SCENES.resolve("meshes.json"));
         assertEquals(7, scene.getObjectCount());
-        assertEquals(7 * 4608, scene.getTriangleCount() + 2 * 4608, "two of the instances are inside the group");
+        assertEquals(7 * 4608, scene.getTriangleCount(), "every instance, the two inside the group too");
         List<Mesh> meshes = new ArrayList<>();
         for (SceneObject object : scene.getObjects()) {
             if (object.primitive() instanceof Mesh mesh) {
