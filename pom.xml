@@ -214,7 +214,37 @@
           <statelessTestsetReporter implementation="org.apache.maven.plugin.surefire.extensions.junit5.JUnit5Xml30StatelessReporter">
             <usePhrasedTestCaseMethodName>true</usePhrasedTestCaseMethodName>
           </statelessTestsetReporter>
+          <systemPropertyVariables>
+            <rayo.expectVector>false</rayo.expectVector>
+          </systemPropertyVariables>
         </configuration>
+        <executions>
+          <!--
+            The walks have two paths (rayo.geometry.Acceleration): the default execution runs the
+            scalar binary walk, this one runs every test that reaches a BVH again with the Vector
+            API module, so the 4-wide walk meets the same brute-force, watertightness and Embree
+            checks.
+          -->
+          <execution>
+            <id>vector-walk</id>
+            <goals>
+              <goal>test</goal>
+            </goals>
+            <configuration>
+              <argLine>--add-modules jdk.incubator.vector</argLine>
+              <reportsDirectory>${project.build.directory}/surefire-reports-vector</reportsDirectory>
+              <includes>
+                <include>rayo/geometry/**/*Test.java</include>
+                <include>rayo/scene/**/*Test.java</include>
+                <include>rayo/io/**/*Test.java</include>
+                <include>rayo/render/**/*Test.java</include>
+              </includes>
+              <systemPropertyVariables>
+                <rayo.expectVector>true</rayo.expectVector>
+              </systemPropertyVariables>
+            </configuration>
+          </execution>
+        </executions>
       </plugin>
       <plugin>
         <!--

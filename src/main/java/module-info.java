@@ -17,11 +17,19 @@
  * {@code me.tongfei.progressbar}, read with {@code requires static} so that a program using
  * the library never needs them. To run the renderer from the module path, add them:
  * {@code --add-modules info.picocli,me.tongfei.progressbar}.
+ *
+ * <p>The BVH walks test four boxes at once with the Vector API when the JVM has the incubator
+ * module {@code jdk.incubator.vector} ({@code --add-modules jdk.incubator.vector}, on the class
+ * path as on the module path); without it they use the binary tree and scalar tests, with the
+ * same answers. {@code rayo.geometry.Acceleration} tells which one a run uses.
  */
 module rayo {
     requires static com.fasterxml.jackson.databind;
     requires static info.picocli;
     requires static me.tongfei.progressbar;
+    // The 4-wide walk's box tests (rayo.geometry.accel.VectorWalk), used only when the JVM is
+    // started with --add-modules jdk.incubator.vector; without it the scalar walk runs.
+    requires static jdk.incubator.vector;
 
     exports rayo.math;
     exports rayo.geometry;

@@ -10,7 +10,7 @@ import jdk.incubator.vector.FloatVector;
 import jdk.incubator.vector.VectorMask;
 import jdk.incubator.vector.VectorOperators;
 import jdk.incubator.vector.VectorSpecies;
-import rayo.bench.simd.WideBvh;
+import rayo.geometry.accel.WideBvh;
 import rayo.geometry.Mesh;
 import rayo.geometry.Ray;
 import rayo.geometry.accel.Watertight;

@@ -5,6 +5,9 @@ import rayo.geometry.accel.BvhBuilder;
 import rayo.geometry.accel.TraversalStack;
 import rayo.geometry.accel.Watertight;
 import rayo.geometry.accel.BinaryBvh;
+import rayo.geometry.accel.VectorSupport;
+import rayo.geometry.accel.VectorWalk;
+import rayo.geometry.accel.WideBvh;
 import rayo.math.Transform;
 import rayo.math.Vector3;
 
@@ -46,8 +49,13 @@ public final class Mesh extends Primitive {
     private final long[] degenerate;
     private final int degenerateCount;
     private final AABB bounds;
-    /** The hierarchy over the non-degenerate triangles, null when there are none. */
+    /**
+     * The hierarchy over the non-degenerate triangles when the walks are scalar: null when
+     * there are none, or when {@link #wide} holds it.
+     */
     private final BinaryBvh tree;
+    /** The same hierarchy collapsed 4-wide, when the walks use the Vector API ({@link VectorSupport}); else null. */
+    private final WideBvh wide;
 
     /**
      * A mesh of positions and triangles only, without transform (local space is world space):
@@ -133,7 +141,10 @@ public final class Mesh extends Primitive {
             x1 = BvhBuilder.max(x1, positions[v]); y1 = BvhBuilder.max(y1, positions[v + 1]); z1 = BvhBuilder.max(z1, positions[v + 2]);
         }
         this.bounds = new AABB(x0, y0, z0, x1, y1, z1);
-        this.tree = buildTree();
+        // One kind of tree per run, never both: memory stays within 64 bytes a triangle.
+        BinaryBvh binary = buildTree();
+        this.wide = binary != null && VectorSupport.ENABLED ? WideBvh.collapse(binary) : null;
+        this.tree = wide == null ? binary : null;
         Limits.requireWithinWorld(this);
     }
 
@@ -149,7 +160,7 @@ public final class Mesh extends Primitive {
     }
 
     /** The BVH over the triangles that can be hit, from their vertex boxes. */
-    private BinaryBvh buildTree() {
+    BinaryBvh buildTree() {
         int count = getTriangleCount();
         int[] ids = new int[count - degenerateCount];
         double[] boxes = new double[6 * count];
@@ -178,6 +189,7 @@ public final class Mesh extends Primitive {
         this.degenerateCount = shared.degenerateCount;
         this.bounds = shared.bounds;
         this.tree = shared.tree;
+        this.wide = shared.wide;
         Limits.requireWithinWorld(this);
     }
 
@@ -209,9 +221,12 @@ public final class Mesh extends Primitive {
         return other.triangles == triangles;
     }
 
-    /** The triangle hierarchy (null when every triangle is degenerate); for tests and benchmarks in this package. */
-    BinaryBvh tree() {
-        return tree;
+    /**
+     * The triangle hierarchy this mesh walks, a {@link BinaryBvh} or a {@link WideBvh} (null
+     * when every triangle is degenerate); for tests in this package.
+     */
+    Object tree() {
+        return wide != null ? wide : tree;
     }
 
     /**
@@ -349,6 +364,9 @@ public final class Mesh extends Primitive {
      */
     private double traverse(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance,
             boolean anyHit, int[] cost) {
+        if (wide != null) {
+            return traverseWide(ox, oy, oz, dx, dy, dz, maxDistance, anyHit, cost);
+        }
         if (tree == null) {
             return Double.POSITIVE_INFINITY;
         }
@@ -433,15 +451,94 @@ public final class Mesh extends Primitive {
             return Double.POSITIVE_INFINITY;
         }
         if (!anyHit) {
-            // The winner record: the same kernel on the winner alone gives the same t, and its barycentrics.
-            int i = 3 * order[bestSlot];
-            Watertight.intersect(p, 3 * tri[i], 3 * tri[i + 1], 3 * tri[i + 2], kx, ky, kz,
-                    okx, oky, okz, sx, sy, sz, Double.POSITIVE_INFINITY, stacks.hitBary);
-            stacks.hitGeometry = triangles;
-            stacks.hitTriangle = order[bestSlot];
-            stacks.hitT = best;
+            record(stacks, order[bestSlot], best, kx, ky, kz, okx, oky, okz, sx, sy, sz);
         }
         return best;
+    }
+
+    /**
+     * {@link #traverse} through the 4-wide tree ({@link WideBvh}): each visit tests a node's
+     * four child boxes as one Vector API operation ({@link VectorWalk#visit}), which pushes the
+     * children entered nearest on top; popping takes the nearest pending child that the ray
+     * still reaches before the best hit, walks into it if it is a node and tests its
+     * triangles if it is a leaf. Same kernel, same frame, same answers as the binary walk.
+     */
+    private double traverseWide(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance,
+            boolean anyHit, int[] cost) {
+        double ix = 1 / dx, iy = 1 / dy, iz = 1 / dz;
+        int kz = Watertight.axisZ(dx, dy, dz), kx = kz == 2 ? 0 : kz + 1, ky = kx == 2 ? 0 : kx + 1;
+        double sz = 1 / Watertight.axis(kz, dx, dy, dz);
+        double sx = -Watertight.axis(kx, dx, dy, dz) * sz, sy = -Watertight.axis(ky, dx, dy, dz) * sz;
+        double okx = Watertight.axis(kx, ox, oy, oz), oky = Watertight.axis(ky, ox, oy, oz);
+        double okz = Watertight.axis(kz, ox, oy, oz);
+        int nx = WideBvh.nearX(ix), ny = WideBvh.nearY(iy), nz = WideBvh.nearZ(iz);
+        WideBvh bvh = wide;
+        TraversalStack stacks = TraversalStack.get();
+        int[] order = bvh.order;
+        int[] tri = triangles;
+        double[] p = positions;
+        int[] stack = stacks.triangles;
+        double[] entries = stacks.triangleEntries;
+        double[] lanes = stacks.lanes;
+        double best = maxDistance;
+        int bestSlot = -1, tested = 0, top = 0, node = 0;
+        walk:
+        while (true) {
+            top = VectorWalk.visit(bvh, node, ox, oy, oz, ix, iy, iz, nx, ny, nz, best * BinaryBvh.CULL_SCALE,
+                    stack, entries, lanes, top);
+            if (cost != null) {
+                tested += bvh.childCount(node);
+            }
+            while (top > 0) {
+                top--;
+                if (entries[top] > best * BinaryBvh.CULL_SCALE) {
+                    continue; // the best hit so far comes before this child's box
+                }
+                int child = stack[top];
+                if (child >= 0) {
+                    node = child;
+                    continue walk;
+                }
+                for (int k = WideBvh.leafFirst(child), end = k + WideBvh.leafCount(child); k < end; k++) {
+                    int i = 3 * order[k];
+                    tested++;
+                    double t = Watertight.intersect(p, 3 * tri[i], 3 * tri[i + 1], 3 * tri[i + 2], kx, ky, kz,
+                            okx, oky, okz, sx, sy, sz, best, null);
+                    if (t != Double.POSITIVE_INFINITY) {
+                        best = t;
+                        bestSlot = k;
+                        if (anyHit) {
+                            break walk;
+                        }
+                    }
+                }
+            }
+            break;
+        }
+        if (cost != null) {
+            cost[0] += tested;
+        }
+        if (bestSlot < 0) {
+            return Double.POSITIVE_INFINITY;
+        }
+        if (!anyHit) {
+            record(stacks, order[bestSlot], best, kx, ky, kz, okx, oky, okz, sx, sy, sz);
+        }
+        return best;
+    }
+
+    /**
+     * Leaves the closest hit {@code triangle} at {@code t} in this thread's winner record: the
+     * same kernel on the winner alone gives the same {@code t}, and its barycentrics.
+     */
+    private void record(TraversalStack stacks, int triangle, double t, int kx, int ky, int kz, double okx, double oky,
+            double okz, double sx, double sy, double sz) {
+        int i = 3 * triangle;
+        Watertight.intersect(positions, 3 * triangles[i], 3 * triangles[i + 1], 3 * triangles[i + 2], kx, ky, kz,
+                okx, oky, okz, sx, sy, sz, Double.POSITIVE_INFINITY, stacks.hitBary);
+        stacks.hitGeometry = triangles;
+        stacks.hitTriangle = triangle;
+        stacks.hitT = t;
     }
 
     /**

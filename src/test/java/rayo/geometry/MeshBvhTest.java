@@ -15,6 +15,7 @@ import org.junit.jupiter.api.Test;
 import rayo.geometry.accel.BvhBuilder;
 import rayo.geometry.accel.TraversalStack;
 import rayo.geometry.accel.BinaryBvh;
+import rayo.geometry.accel.WideBvh;
 import rayo.math.EulerAngles;
 import rayo.math.Transform;
 import rayo.math.Vector3;
@@ -60,7 +61,7 @@ class MeshBvhTest {
     @ParameterizedTest(name = "{0}")
     @MethodSource("meshes")
     void theTreeKeepsItsInvariants(String name, Mesh mesh) {
-        BinaryBvh bvh = mesh.tree();
+        BinaryBvh bvh = mesh.buildTree();
         int[] seen = new int[mesh.getTriangleCount()];
         checkNode(mesh, bvh, 0, seen, 0);
         for (int tri = 0; tri < seen.length; tri++) {
@@ -69,6 +70,67 @@ class MeshBvhTest {
         assertTrue(bvh.depth <= BvhBuilder.MAX_SAH_DEPTH + 32 - Integer.numberOfLeadingZeros(seen.length) + 1,
                 "depth " + bvh.depth);
         assertTrue(bvh.depth < TraversalStack.SIZE, "the walk's stack fits");
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("meshes")
+    void theWideTreeKeepsItsInvariants(String name, Mesh mesh) {
+        BinaryBvh binary = mesh.buildTree();
+        WideBvh wide = WideBvh.collapse(binary);
+        assertTrue(wide.order == binary.order, "the wide tree shares the binary tree's leaf order");
+        int[] seen = new int[mesh.getTriangleCount()];
+        int[] nodesSeen = new int[wide.nodeCount()];
+        int depth = checkWideNode(mesh, wide, 0, seen, nodesSeen);
+        for (int tri = 0; tri < seen.length; tri++) {
+            assertEquals(mesh.isDegenerate(tri) ? 0 : 1, seen[tri], "triangle " + tri + " appears once unless degenerate");
+        }
+        for (int n = 0; n < nodesSeen.length; n++) {
+            assertEquals(1, nodesSeen[n], "node " + n + " is reached once");
+        }
+        assertTrue(depth <= binary.depth + 1, "no deeper than the binary tree: " + depth + " > " + binary.depth);
+        assertTrue(wide.stackNeed <= TraversalStack.SIZE, "the walk's stack fits");
+        assertTrue(wide.nodeCount() <= Math.max(1, binary.nodeCount() / 2),
+                wide.nodeCount() + " wide nodes for " + binary.nodeCount() + " binary ones");
+    }
+
+    /** Checks a wide node and below; returns the depth below it in nodes (1 for a node of leaves). */
+    private static int checkWideNode(Mesh mesh, WideBvh wide, int node, int[] seen, int[] nodesSeen) {
+        nodesSeen[node]++;
+        int depth = 0, used = 0;
+        boolean emptySeen = false;
+        for (int c = 0; c < WideBvh.WIDTH; c++) {
+            int child = wide.children[WideBvh.WIDTH * node + c];
+            int b = WideBvh.BOX_FLOATS * node + c;
+            if (child == WideBvh.EMPTY) {
+                emptySeen = true;
+                assertEquals(Float.POSITIVE_INFINITY, wide.boxes[b], "an empty slot's box is empty");
+                assertEquals(Float.NEGATIVE_INFINITY, wide.boxes[b + 12], "an empty slot's box is empty");
+                continue;
+            }
+            assertTrue(!emptySeen, "empty slots come last");
+            used++;
+            if (child >= 0) {
+                assertTrue(child > node, "children after their parent");
+                depth = Math.max(depth, checkWideNode(mesh, wide, child, seen, nodesSeen));
+                continue;
+            }
+            int count = WideBvh.leafCount(child);
+            assertTrue(count >= 1 && count <= BvhBuilder.MAX_LEAF, "leaf size " + count);
+            for (int k = WideBvh.leafFirst(child); k < WideBvh.leafFirst(child) + count; k++) {
+                int tri = wide.order[k];
+                seen[tri]++;
+                for (int corner = 0; corner < 3; corner++) {
+                    Vector3 v = mesh.getVertex(mesh.getTriangleVertex(tri, corner));
+                    double[] x = {v.x(), v.y(), v.z()};
+                    for (int a = 0; a < 3; a++) {
+                        assertTrue(wide.boxes[b + 4 * a] < x[a] && x[a] < wide.boxes[b + 12 + 4 * a],
+                                "the child box strictly contains triangle " + tri);
+                    }
+                }
+            }
+        }
+        assertTrue(used >= 1 && used == wide.childCount(node), "node " + node + " has " + used + " children");
+        return depth + 1;
     }
 
     @Test
@@ -85,7 +147,9 @@ class MeshBvhTest {
     void theCostCountsBoxesAndTriangles() {
         Mesh mesh = TestMeshes.sphere(24, 48, 1);
         Ray miss = new Ray(new Vector3(5, 5, 5), new Vector3(1, 0, 0));
-        assertEquals(1, mesh.traversalCost(miss), "a ray away from the root box tests one box");
+        // The binary walk tests the root's box; the wide one the root's children's, in one visit.
+        int missCost = mesh.tree() instanceof WideBvh wide ? wide.childCount(0) : 1;
+        assertEquals(missCost, mesh.traversalCost(miss), "a ray away from the root box tests the root's boxes only");
         Ray through = new Ray(new Vector3(0.01, 0.02, 5), new Vector3(0, 0, -1));
         int cost = mesh.traversalCost(through);
         assertTrue(cost > 2 && cost < mesh.getTriangleCount() / 4, "cost " + cost);

@@ -4,8 +4,9 @@ package rayo.geometry.accel;
  * A bounding volume hierarchy flattened into arrays, the layout of pbrt's
  * {@code LinearBVHNode}: nodes in depth-first order, so the first child of an inner node
  * is the next node and only the second child's index is stored. Built by
- * {@link BvhBuilder}, then collapsed into the {@link WideBvh} that the walks read; kept as
- * the builder's output and for the invariant tests. Immutable once built.
+ * {@link BvhBuilder}. The scalar walks read it as it is; when the walks use the Vector API
+ * ({@link VectorSupport}) it is collapsed into a {@link WideBvh} and dropped. Immutable once
+ * built.
  *
  * <p>Node {@code i} takes
  * <ul>

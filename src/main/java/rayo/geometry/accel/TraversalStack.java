@@ -14,13 +14,15 @@ package rayo.geometry.accel;
  * hit of a scene can be turned into a {@code CollisionData} without walking the winner's tree
  * a second time.
  *
- * <p>{@value #SIZE} slots always suffice: a walk keeps at most one node pending per level, and
- * {@link BvhBuilder} bounds the depth at {@code MAX_SAH_DEPTH + ⌈log₂ n⌉ ≤ 48 + 27}.
+ * <p>{@value #SIZE} slots always suffice: {@link BvhBuilder} bounds the depth at
+ * {@code MAX_SAH_DEPTH + ⌈log₂ n⌉ ≤ 48 + 27 = 75}; a binary walk keeps at most one node
+ * pending per level, a 4-wide walk ({@link WideBvh}, no deeper than the binary tree it
+ * collapses) at most three per level plus the four of its last node: {@code 3·76 + 4 = 232}.
  */
 public final class TraversalStack {
 
     /** Slots per stack. */
-    public static final int SIZE = 128;
+    public static final int SIZE = 256;
 
     private static final ThreadLocal<TraversalStack> STACKS = ThreadLocal.withInitial(TraversalStack::new);
 
@@ -38,6 +40,9 @@ public final class TraversalStack {
     public final int[] triangles = new int[SIZE];
     /** The walk inside a mesh: their entry distances. */
     public final double[] triangleEntries = new double[SIZE];
+
+    /** Scratch for the four entry distances of a {@link VectorWalk#visit}. */
+    public final double[] lanes = new double[WideBvh.WIDTH];
 
     /** The winner record of the last walk over objects: the index of the object hit. */
     public int hitObject;

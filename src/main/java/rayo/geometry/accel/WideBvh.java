@@ -1,7 +1,5 @@
-package rayo.bench.simd;
+package rayo.geometry.accel;
 
-import rayo.geometry.accel.BinaryBvh;
-import rayo.geometry.accel.BvhBuilder;
 
 /**
  * A 4-wide bounding volume hierarchy (a "BVH4", as Embree's) in flat arrays, collapsed from a
@@ -105,6 +103,15 @@ public final class WideBvh {
     /** The number of nodes. */
     public int nodeCount() {
         return children.length / WIDTH;
+    }
+
+    /** The children of node {@code node} that are not empty slots: the boxes a visit of it tests. */
+    public int childCount(int node) {
+        int n = 0;
+        for (int c = 0; c < WIDTH; c++) {
+            n += children[WIDTH * node + c] == EMPTY ? 0 : 1;
+        }
+        return n;
     }
 
     /** Whether a child code is a leaf (or an empty slot). */

@@ -1,0 +1,41 @@
+package rayo.geometry;
+
+import rayo.geometry.accel.VectorSupport;
+
+/**
+ * Which walk the bounding volume hierarchies of this run use, decided once at start-up:
+ * <ul>
+ * <li><b>4-wide BVH, Vector API box tests</b>, when the JVM was started with
+ *     {@code --add-modules jdk.incubator.vector} (Java 17 or later, class path or module
+ *     path) on a CPU with 256-bit vectors (AVX2): each node holds four child boxes as float
+ *     arrays side by side, and one visit tests all four as one vector operation;</li>
+ * <li><b>binary BVH, scalar slab tests</b> otherwise: nothing but {@code java.base}.</li>
+ * </ul>
+ * Both walks give the same answers, bit for bit (the same boxes, the same slab arithmetic
+ * and the same watertight triangle kernel); only their speed differs. {@code -Drayo.vector=false}
+ * forces the scalar walk.
+ */
+public final class Acceleration {
+
+    private Acceleration() {
+    }
+
+    /**
+     * Whether this run's walks use the Vector API.
+     *
+     * @return true when meshes and aggregates build 4-wide trees walked with vector box tests
+     */
+    public static boolean usesVectorApi() {
+        return VectorSupport.ENABLED;
+    }
+
+    /**
+     * The walk in use and, when it is the scalar one, why (for example the missing
+     * {@code --add-modules jdk.incubator.vector}).
+     *
+     * @return a one-line description, for a program's start-up banner
+     */
+    public static String describe() {
+        return VectorSupport.REASON;
+    }
+}

@@ -1,0 +1,56 @@
+package rayo.geometry.accel;
+
+/**
+ * The start-up check that picks the walk: the 4-wide tree with Vector API box tests
+ * ({@link VectorWalk}) when the JVM has the incubator module {@code jdk.incubator.vector} in
+ * its boot layer (started with {@code --add-modules jdk.incubator.vector}) and the machine
+ * runs four-double vectors natively; otherwise the binary tree with scalar slab tests, which
+ * needs nothing but {@code java.base}. Decided once, when this class is first used, so every
+ * mesh and aggregate of one run builds the same kind of tree.
+ *
+ * <p>The system property {@code -Drayo.vector=false} turns the vector walk off even when the
+ * module is there (to compare the two walks in one set-up).
+ */
+public final class VectorSupport {
+
+    /** The incubator module the vector walk needs. */
+    public static final String MODULE = "jdk.incubator.vector";
+
+    /** Whether the walks of this run use the 4-wide tree and {@link VectorWalk}. */
+    public static final boolean ENABLED = decide();
+
+    /** Why the vector walk is on or off, in a sentence (for the renderer's banner and the README). */
+    public static final String REASON = reason();
+
+    private VectorSupport() {
+    }
+
+    private static boolean decide() {
+        if ("false".equalsIgnoreCase(System.getProperty("rayo.vector")) || !moduleLoaded()) {
+            return false;
+        }
+        try {
+            return VectorWalk.nativeWidth();
+        } catch (LinkageError e) { // a layer where rayo cannot read the module after all
+            return false;
+        }
+    }
+
+    private static boolean moduleLoaded() {
+        return ModuleLayer.boot().findModule(MODULE).isPresent();
+    }
+
+    private static String reason() {
+        if (ENABLED) {
+            return "4-wide BVH with Vector API box tests (" + MODULE + ")";
+        }
+        if ("false".equalsIgnoreCase(System.getProperty("rayo.vector"))) {
+            return "binary BVH with scalar box tests (-Drayo.vector=false)";
+        }
+        if (!moduleLoaded()) {
+            return "binary BVH with scalar box tests (start the JVM with --add-modules " + MODULE
+                    + " for the vector walk)";
+        }
+        return "binary BVH with scalar box tests (this CPU has no 256-bit vectors)";
+    }
+}

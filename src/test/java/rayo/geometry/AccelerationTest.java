@@ -1,0 +1,50 @@
+package rayo.geometry;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import org.junit.jupiter.api.Test;
+import rayo.geometry.accel.WideBvh;
+import rayo.geometry.accel.BinaryBvh;
+
+/**
+ * The start-up check runs the walk the build asked for: surefire's default execution has no
+ * {@code jdk.incubator.vector} (the scalar binary walk), its {@code vector-walk} execution
+ * adds the module ({@code rayo.expectVector=true}), so every test of that execution goes
+ * through the 4-wide vector walk. Without this test a broken check would silently run the
+ * scalar walk twice.
+ */
+class AccelerationTest {
+
+    @Test
+    void theWalkIsTheOneThisRunAskedFor() {
+        String expected = System.getProperty("rayo.expectVector");
+        if (expected == null) {
+            // Run outside Maven (an IDE): the check must still agree with the module's presence.
+            expected = String.valueOf(ModuleLayer.boot().findModule("jdk.incubator.vector").isPresent()
+                    && !"false".equals(System.getProperty("rayo.vector")));
+        }
+        assertEquals(Boolean.parseBoolean(expected), Acceleration.usesVectorApi(), Acceleration.describe());
+    }
+
+    @Test
+    void meshesBuildTheTreeOfTheWalkInUse() {
+        Mesh mesh = TestMeshes.sphere(12, 24, 1);
+        Object tree = mesh.tree();
+        assertTrue(Acceleration.usesVectorApi() ? tree instanceof WideBvh : tree instanceof BinaryBvh,
+                () -> "tree " + tree.getClass().getSimpleName() + " for " + Acceleration.describe());
+    }
+
+    @Test
+    void theDescriptionNamesTheWalkAndTheFlagWhenItIsMissing() {
+        String d = Acceleration.describe();
+        if (Acceleration.usesVectorApi()) {
+            assertTrue(d.contains("4-wide") && d.contains("Vector API"), d);
+        } else {
+            assertTrue(d.contains("binary") && d.contains("scalar"), d);
+            if (ModuleLayer.boot().findModule("jdk.incubator.vector").isEmpty()) {
+                assertTrue(d.contains("--add-modules jdk.incubator.vector"), d);
+            }
+        }
+    }
+}
