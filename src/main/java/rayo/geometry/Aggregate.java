@@ -6,14 +6,24 @@ import java.util.Objects;
 import rayo.geometry.accel.TraversalStack;
 import rayo.geometry.accel.BinaryBvh;
 import rayo.geometry.accel.BvhBuilder;
+import rayo.geometry.accel.TriangleBvh;
 
 /**
- * Many primitives in world space behind one bounding volume hierarchy: the top level of a
- * scene's two-level hierarchy (Sunflow's and pbrt's "aggregate"). Each bounded primitive
- * enters the hierarchy by its world box ({@link Primitive#getWorldBounds()}); a ray that
- * reaches one moves into that primitive's local space, where a {@link Mesh} walks its own
- * hierarchy — which instances of one mesh share. Unbounded primitives (planes) would make
- * every box infinite, so they stay out of the tree and are tested one by one on every ray.
+ * Many primitives in world space behind bounding volume hierarchies (Sunflow's and pbrt's
+ * "aggregate"):
+ * <ul>
+ * <li><b>one tree over the triangles of every {@link Mesh} placed as it is</b> (identity
+ *     transform: local space is world space, as every object of an OBJ file), as Embree
+ *     builds one tree over the triangles of all its geometries: a ray walks the triangles
+ *     directly, with no tree of objects above them and no per-object set-up;</li>
+ * <li><b>a tree of the other bounded primitives</b> (instances placed by a transform,
+ *     spheres, groups…) by their world boxes ({@link Primitive#getWorldBounds()}): a ray that
+ *     reaches one moves into that primitive's local space, where an instanced mesh walks its
+ *     own hierarchy, which all its instances share;</li>
+ * <li>the unbounded primitives (planes), which would make every box infinite: they are
+ *     tested one by one on every ray.</li>
+ * </ul>
+ * Both trees are walked with the same kernel, so a mesh gives the same {@code t} in either.
  *
  * <p>Queries: the closest hit with the index of the primitive hit ({@link #intersect}),
  * its distance alone ({@link #hitDistance}), and the any-hit query for shadow rays
@@ -26,6 +36,10 @@ public final class Aggregate {
     private final Primitive[] primitives;
     private final int[] unbounded;
     private final BinaryBvh bvh;
+    /** The one tree over the triangles of the meshes placed as they are, or null. */
+    private final TriangleBvh meshes;
+    /** The object index of each part of {@link #meshes}. */
+    private final int[] meshObjects;
 
     /**
      * The aggregate of {@code primitives}, indexed in list order. An empty list makes an
@@ -44,11 +58,27 @@ public final class Aggregate {
         double[] boxes = new double[6 * n];
         int[] ids = new int[n];
         int bounded = 0;
+        List<Mesh> asIs = new ArrayList<>();
+        List<Integer> asIsObjects = new ArrayList<>();
+        int largest = 0;
+        long total = 0;
         for (int i = 0; i < n; i++) {
-            AABB b = Objects.requireNonNull(this.primitives[i], "primitive " + i).getWorldBounds();
+            Primitive primitive = Objects.requireNonNull(this.primitives[i], "primitive " + i);
+            AABB b = primitive.getWorldBounds();
             if (!b.isBounded()) {
                 planes.add(i);
                 continue;
+            }
+            if (primitive instanceof Mesh mesh && mesh.placedAsIs()) {
+                int count = mesh.getTriangleCount();
+                if (TriangleBvh.fits(asIs.size() + 1, Math.max(largest, count), total + count)) {
+                    asIs.add(mesh);
+                    asIsObjects.add(i);
+                    largest = Math.max(largest, count);
+                    total += count;
+                    continue;
+                }
+                // Beyond what one tree's leaf entries can name: this mesh goes in the tree of objects.
             }
             ids[bounded++] = i;
             boxes[6 * i] = b.minX;
@@ -60,6 +90,11 @@ public final class Aggregate {
         }
         this.unbounded = planes.stream().mapToInt(Integer::intValue).toArray();
         this.bvh = bounded == 0 ? null : BvhBuilder.build(boxes, java.util.Arrays.copyOf(ids, bounded));
+        this.meshObjects = asIsObjects.stream().mapToInt(Integer::intValue).toArray();
+        this.meshes = asIs.isEmpty() ? null : TriangleBvh.build(
+                asIs.stream().map(Mesh::positionArray).toArray(double[][]::new),
+                asIs.stream().map(Mesh::triangleArray).toArray(int[][]::new),
+                asIs.stream().map(Mesh::degenerateFlags).toArray(long[][]::new));
     }
 
     /**
@@ -281,6 +316,16 @@ public final class Aggregate {
                 }
             }
         }
+        if (meshes != null) {
+            double t = meshes.walk(ox, oy, oz, dx, dy, dz, best, anyHit, cost, stacks);
+            if (t != Double.POSITIVE_INFINITY) {
+                if (anyHit) {
+                    return t;
+                }
+                best = t;
+                bestIndex = meshObjects[stacks.hitPart];
+            }
+        }
         BinaryBvh tree = bvh;
         if (tree != null) {
             int negative = BinaryBvh.negativeMask(ix, iy, iz);
@@ -363,7 +408,8 @@ public final class Aggregate {
 
     @Override
     public String toString() {
-        return "Aggregate[" + primitives.length + " primitives, " + unbounded.length + " unbounded"
-                + (bvh == null ? "" : ", " + bvh.nodeCount() + " nodes") + "]";
+        return "Aggregate[" + primitives.length + " primitives, " + meshObjects.length + " meshes in one tree, "
+                + unbounded.length + " unbounded" + (bvh == null ? "" : ", " + bvh.nodeCount() + " nodes over objects")
+                + "]";
     }
 }

@@ -3,11 +3,8 @@ package rayo.geometry;
 import java.util.Arrays;
 import rayo.geometry.accel.BvhBuilder;
 import rayo.geometry.accel.TraversalStack;
-import rayo.geometry.accel.Watertight;
 import rayo.geometry.accel.BinaryBvh;
-import rayo.geometry.accel.VectorSupport;
-import rayo.geometry.accel.VectorWalk;
-import rayo.geometry.accel.WideBvh;
+import rayo.geometry.accel.TriangleBvh;
 import rayo.math.Transform;
 import rayo.math.Vector3;
 
@@ -49,13 +46,8 @@ public final class Mesh extends Primitive {
     private final long[] degenerate;
     private final int degenerateCount;
     private final AABB bounds;
-    /**
-     * The hierarchy over the non-degenerate triangles when the walks are scalar: null when
-     * there are none, or when {@link #wide} holds it.
-     */
-    private final BinaryBvh tree;
-    /** The same hierarchy collapsed 4-wide, when the walks use the Vector API ({@link VectorSupport}); else null. */
-    private final WideBvh wide;
+    /** The hierarchy over the non-degenerate triangles, built on first use, shared with instances. */
+    private final LazyHierarchy hierarchy;
 
     /**
      * A mesh of positions and triangles only, without transform (local space is world space):
@@ -141,10 +133,7 @@ public final class Mesh extends Primitive {
             x1 = BvhBuilder.max(x1, positions[v]); y1 = BvhBuilder.max(y1, positions[v + 1]); z1 = BvhBuilder.max(z1, positions[v + 2]);
         }
         this.bounds = new AABB(x0, y0, z0, x1, y1, z1);
-        // One kind of tree per run, never both: memory stays within 64 bytes a triangle.
-        BinaryBvh binary = buildTree();
-        this.wide = binary != null && VectorSupport.ENABLED ? WideBvh.collapse(binary) : null;
-        this.tree = wide == null ? binary : null;
+        this.hierarchy = new LazyHierarchy();
         Limits.requireWithinWorld(this);
     }
 
@@ -159,24 +148,46 @@ public final class Mesh extends Primitive {
         }
     }
 
-    /** The BVH over the triangles that can be hit, from their vertex boxes. */
-    BinaryBvh buildTree() {
-        int count = getTriangleCount();
-        int[] ids = new int[count - degenerateCount];
-        double[] boxes = new double[6 * count];
-        double[] p = positions;
-        for (int tri = 0, k = 0; tri < count; tri++) {
-            if ((degenerate[tri >>> 6] & (1L << tri)) != 0) {
-                continue;
-            }
-            ids[k++] = tri;
-            int a = 3 * triangles[3 * tri], b = 3 * triangles[3 * tri + 1], c = 3 * triangles[3 * tri + 2];
-            for (int axis = 0; axis < 3; axis++) {
-                boxes[6 * tri + axis] = BvhBuilder.min(p[a + axis], BvhBuilder.min(p[b + axis], p[c + axis]));
-                boxes[6 * tri + 3 + axis] = BvhBuilder.max(p[a + axis], BvhBuilder.max(p[b + axis], p[c + axis]));
+    /**
+     * The hierarchy, built when first needed: a mesh queried on its own builds it on its first
+     * query, a mesh a scene walks within its one tree over many meshes never does. Instances
+     * made by {@link #withTransform} share it.
+     */
+    private static final class LazyHierarchy {
+        volatile TriangleBvh bvh;
+    }
+
+    /** The hierarchy over the triangles that can be hit (the scalar or the 4-wide one, {@link Acceleration}). */
+    TriangleBvh hierarchy() {
+        TriangleBvh bvh = hierarchy.bvh;
+        if (bvh == null) {
+            synchronized (hierarchy) {
+                bvh = hierarchy.bvh;
+                if (bvh == null) {
+                    bvh = TriangleBvh.build(new double[][] {positions}, new int[][] {triangles}, new long[][] {degenerate});
+                    hierarchy.bvh = bvh;
+                }
             }
         }
-        return ids.length == 0 ? null : BvhBuilder.build(boxes, ids);
+        return bvh;
+    }
+
+    /** A fresh binary SAH tree over the triangles that can be hit (null if none); for the invariant tests. */
+    BinaryBvh buildTree() {
+        return TriangleBvh.binaryTree(new double[][] {positions}, new int[][] {triangles}, new long[][] {degenerate});
+    }
+
+    /** The arrays a scene's one tree over many meshes walks: positions, triangles, degenerate flags. */
+    double[] positionArray() {
+        return positions;
+    }
+
+    int[] triangleArray() {
+        return triangles;
+    }
+
+    long[] degenerateFlags() {
+        return degenerate;
     }
 
     private Mesh(Mesh shared, Transform transform) {
@@ -188,8 +199,7 @@ public final class Mesh extends Primitive {
         this.degenerate = shared.degenerate;
         this.degenerateCount = shared.degenerateCount;
         this.bounds = shared.bounds;
-        this.tree = shared.tree;
-        this.wide = shared.wide;
+        this.hierarchy = shared.hierarchy;
         Limits.requireWithinWorld(this);
     }
 
@@ -226,7 +236,7 @@ public final class Mesh extends Primitive {
      * when every triangle is degenerate); for tests in this package.
      */
     Object tree() {
-        return wide != null ? wide : tree;
+        return hierarchy().nodes();
     }
 
     /**
@@ -352,193 +362,17 @@ public final class Mesh extends Primitive {
     }
 
     /**
-     * Walks the mesh's BVH for the ray {@code o + t·d} (local space), front to back: at an
-     * inner node both children's boxes are tested, the nearer entered first and the farther
-     * kept with its entry distance, and a kept node is dropped if the nearest hit so far comes
-     * before its box. Leaves are tested
-     * by the watertight kernel ({@link Watertight}), the ray's sheared frame set up once
-     * here. Returns the nearest {@code t ≤ maxDistance} or {@code +∞}; with {@code anyHit},
-     * the first hit found. A closest hit is left in this thread's winner record
-     * ({@link TraversalStack#hitTriangle} and the rest). When {@code cost} is not null,
-     * {@code cost[0]} counts boxes and triangles tested. Allocates nothing.
+     * Walks the mesh's hierarchy ({@link TriangleBvh}) for the ray {@code o + t·d} (local
+     * space), front to back, testing with the watertight kernel only the triangles of the
+     * leaves it reaches before the nearest hit so far. Returns the nearest
+     * {@code t ≤ maxDistance} or {@code +∞}; with {@code anyHit}, the first hit found. A
+     * closest hit is left in this thread's winner record ({@link TraversalStack#hitTriangle}
+     * and the rest). When {@code cost} is not null, {@code cost[0]} counts boxes and
+     * triangles tested. Allocates nothing.
      */
     private double traverse(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance,
             boolean anyHit, int[] cost) {
-        if (wide != null) {
-            return traverseWide(ox, oy, oz, dx, dy, dz, maxDistance, anyHit, cost);
-        }
-        if (tree == null) {
-            return Double.POSITIVE_INFINITY;
-        }
-        double ix = 1 / dx, iy = 1 / dy, iz = 1 / dz;
-        int kz = Watertight.axisZ(dx, dy, dz), kx = kz == 2 ? 0 : kz + 1, ky = kx == 2 ? 0 : kx + 1;
-        double sz = 1 / Watertight.axis(kz, dx, dy, dz);
-        double sx = -Watertight.axis(kx, dx, dy, dz) * sz, sy = -Watertight.axis(ky, dx, dy, dz) * sz;
-        BinaryBvh bvh = tree;
-        TraversalStack stacks = TraversalStack.get();
-        int negative = BinaryBvh.negativeMask(ix, iy, iz);
-        double okx = Watertight.axis(kx, ox, oy, oz), oky = Watertight.axis(ky, ox, oy, oz);
-        double okz = Watertight.axis(kz, ox, oy, oz);
-        float[] box = bvh.bounds;
-        int[] links = bvh.links;
-        int[] order = bvh.order;
-        int[] tri = triangles;
-        double[] p = positions;
-        int[] stack = stacks.triangles;
-        double[] entries = stacks.triangleEntries;
-        double best = maxDistance;
-        int bestSlot = -1, tested = 1, top = 0, node = 0;
-        if (BinaryBvh.entry(box, 0, ox, oy, oz, ix, iy, iz, negative, best) == Double.POSITIVE_INFINITY) {
-            node = -1;
-        }
-        while (node >= 0) {
-            int meta = links[2 * node + 1];
-            if (meta < 0) {
-                // Both children's boxes: go on into the nearer, keep the farther for later.
-                int first = node + 1, second = links[2 * node];
-                double t1 = BinaryBvh.entry(box, first, ox, oy, oz, ix, iy, iz, negative, best);
-                double t2 = BinaryBvh.entry(box, second, ox, oy, oz, ix, iy, iz, negative, best);
-                tested += 2;
-                if (t1 <= t2) {
-                    if (t1 != Double.POSITIVE_INFINITY) { // (both +∞ means both missed)
-                        node = first;
-                        if (t2 != Double.POSITIVE_INFINITY) {
-                            stack[top] = second;
-                            entries[top++] = t2;
-                        }
-                        continue;
-                    }
-                } else {
-                    node = second;
-                    if (t1 != Double.POSITIVE_INFINITY) {
-                        stack[top] = first;
-                        entries[top++] = t1;
-                    }
-                    continue;
-                }
-            } else {
-                // A leaf: its triangles are order[first .. first+count−1] (a copy of their corners in
-                // leaf order measured no faster and cost 12 bytes a triangle).
-                for (int k = links[2 * node], end = k + meta; k < end; k++) {
-                    int i = 3 * order[k];
-                    tested++;
-                    double t = Watertight.intersect(p, 3 * tri[i], 3 * tri[i + 1], 3 * tri[i + 2], kx, ky, kz,
-                            okx, oky, okz, sx, sy, sz, best, null);
-                    if (t != Double.POSITIVE_INFINITY) {
-                        best = t;
-                        bestSlot = k;
-                        if (anyHit) {
-                            top = 0;
-                            break;
-                        }
-                    }
-                }
-            }
-            // Pop the nearest pending node that the ray still reaches before the best hit.
-            node = -1;
-            while (top > 0) {
-                top--;
-                if (entries[top] <= best * BinaryBvh.CULL_SCALE) {
-                    node = stack[top];
-                    break;
-                }
-            }
-        }
-        if (cost != null) {
-            cost[0] += tested;
-        }
-        if (bestSlot < 0) {
-            return Double.POSITIVE_INFINITY;
-        }
-        if (!anyHit) {
-            record(stacks, order[bestSlot], best, kx, ky, kz, okx, oky, okz, sx, sy, sz);
-        }
-        return best;
-    }
-
-    /**
-     * {@link #traverse} through the 4-wide tree ({@link WideBvh}): each visit tests a node's
-     * four child boxes as one Vector API operation ({@link VectorWalk#visit}), which pushes the
-     * children entered nearest on top; popping takes the nearest pending child that the ray
-     * still reaches before the best hit, walks into it if it is a node and tests its
-     * triangles if it is a leaf. Same kernel, same frame, same answers as the binary walk.
-     */
-    private double traverseWide(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance,
-            boolean anyHit, int[] cost) {
-        double ix = 1 / dx, iy = 1 / dy, iz = 1 / dz;
-        int kz = Watertight.axisZ(dx, dy, dz), kx = kz == 2 ? 0 : kz + 1, ky = kx == 2 ? 0 : kx + 1;
-        double sz = 1 / Watertight.axis(kz, dx, dy, dz);
-        double sx = -Watertight.axis(kx, dx, dy, dz) * sz, sy = -Watertight.axis(ky, dx, dy, dz) * sz;
-        double okx = Watertight.axis(kx, ox, oy, oz), oky = Watertight.axis(ky, ox, oy, oz);
-        double okz = Watertight.axis(kz, ox, oy, oz);
-        int nx = WideBvh.nearX(ix), ny = WideBvh.nearY(iy), nz = WideBvh.nearZ(iz);
-        WideBvh bvh = wide;
-        TraversalStack stacks = TraversalStack.get();
-        int[] order = bvh.order;
-        int[] tri = triangles;
-        double[] p = positions;
-        int[] stack = stacks.triangles;
-        double[] entries = stacks.triangleEntries;
-        double[] lanes = stacks.lanes;
-        double best = maxDistance;
-        int bestSlot = -1, tested = 0, top = 0, node = 0;
-        walk:
-        while (true) {
-            top = VectorWalk.visit(bvh, node, ox, oy, oz, ix, iy, iz, nx, ny, nz, best * BinaryBvh.CULL_SCALE,
-                    stack, entries, lanes, top);
-            if (cost != null) {
-                tested += bvh.childCount(node);
-            }
-            while (top > 0) {
-                top--;
-                if (entries[top] > best * BinaryBvh.CULL_SCALE) {
-                    continue; // the best hit so far comes before this child's box
-                }
-                int child = stack[top];
-                if (child >= 0) {
-                    node = child;
-                    continue walk;
-                }
-                for (int k = WideBvh.leafFirst(child), end = k + WideBvh.leafCount(child); k < end; k++) {
-                    int i = 3 * order[k];
-                    tested++;
-                    double t = Watertight.intersect(p, 3 * tri[i], 3 * tri[i + 1], 3 * tri[i + 2], kx, ky, kz,
-                            okx, oky, okz, sx, sy, sz, best, null);
-                    if (t != Double.POSITIVE_INFINITY) {
-                        best = t;
-                        bestSlot = k;
-                        if (anyHit) {
-                            break walk;
-                        }
-                    }
-                }
-            }
-            break;
-        }
-        if (cost != null) {
-            cost[0] += tested;
-        }
-        if (bestSlot < 0) {
-            return Double.POSITIVE_INFINITY;
-        }
-        if (!anyHit) {
-            record(stacks, order[bestSlot], best, kx, ky, kz, okx, oky, okz, sx, sy, sz);
-        }
-        return best;
-    }
-
-    /**
-     * Leaves the closest hit {@code triangle} at {@code t} in this thread's winner record: the
-     * same kernel on the winner alone gives the same {@code t}, and its barycentrics.
-     */
-    private void record(TraversalStack stacks, int triangle, double t, int kx, int ky, int kz, double okx, double oky,
-            double okz, double sx, double sy, double sz) {
-        int i = 3 * triangle;
-        Watertight.intersect(positions, 3 * triangles[i], 3 * triangles[i + 1], 3 * triangles[i + 2], kx, ky, kz,
-                okx, oky, okz, sx, sy, sz, Double.POSITIVE_INFINITY, stacks.hitBary);
-        stacks.hitGeometry = triangles;
-        stacks.hitTriangle = triangle;
-        stacks.hitT = t;
+        return hierarchy().walk(ox, oy, oz, dx, dy, dz, maxDistance, anyHit, cost, TraversalStack.get());
     }
 
     /**

@@ -75,6 +75,11 @@ public abstract class Primitive {
                 && i20 == 0 && i21 == 0 && i22 == 1;
     }
 
+    /** Whether this primitive's transform is the identity: local space is world space. */
+    final boolean placedAsIs() {
+        return identity;
+    }
+
     /**
      * The transform from local to world space, as given to the constructor.
      *

@@ -46,6 +46,8 @@ public final class TraversalStack {
 
     /** The winner record of the last walk over objects: the index of the object hit. */
     public int hitObject;
+    /** The winner record: the part (of a {@link TriangleBvh} over several meshes) of the last hit found. */
+    public int hitPart;
     /** The winner record: the geometry (a mesh's shared triangle array) of the last hit found, or null. */
     public Object hitGeometry;
     /** The winner record: the triangle (file index) of that hit. */

@@ -1,0 +1,354 @@
+package rayo.geometry.accel;
+
+import java.util.Arrays;
+
+/**
+ * One hierarchy over the triangles of one or more triangle arrays ("parts"), each with its own
+ * vertex positions: the triangles of one mesh, or of all the meshes of a scene placed as
+ * they are (Embree builds one tree over the triangles of all its geometries). Array-only:
+ * a part is {@code positions[part]} ({@code x, y, z} per vertex) and
+ * {@code triangles[part]} (three vertex indices per triangle), shared, never copied.
+ *
+ * <p>The tree is the binary SAH tree of {@link BvhBuilder} walked with scalar slab tests, or,
+ * when {@link VectorSupport#ENABLED}, the same tree collapsed 4-wide ({@link WideBvh}) and
+ * walked with {@link VectorWalk}'s vector box tests: one kind per run, never both. Leaves are
+ * tested with the watertight kernel ({@link Watertight}), the ray's sheared frame set up once
+ * per walk. Both walks give the same {@code t} for every ray.
+ *
+ * <p><b>Leaf entries</b>: a leaf's primitives are {@code order[first .. first+count−1]}, each
+ * {@code part << shift | triangle} in one int, so one part or many cost the same 4 bytes a
+ * triangle and one lookup: {@code shift = 31 − ⌈log₂ parts⌉}, and every part has at most
+ * {@code 2^shift} triangles ({@link #fits}).
+ *
+ * <p>A closest hit is left in this thread's winner record ({@link TraversalStack#hitPart},
+ * {@link TraversalStack#hitTriangle}, its {@code t} and barycentrics). Immutable once built;
+ * the walks allocate nothing.
+ */
+public final class TriangleBvh {
+
+    private final double[][] positions;
+    private final int[][] triangles;
+    private final int shift;
+    private final int mask;
+    /** The scalar walk's tree, or null (the wide one is used, or nothing can be hit). */
+    private final BinaryBvh binary;
+    /** The vector walk's tree, or null. */
+    private final WideBvh wide;
+    private final int[] order;
+
+    private TriangleBvh(double[][] positions, int[][] triangles, int shift, BinaryBvh binary, WideBvh wide) {
+        this.positions = positions;
+        this.triangles = triangles;
+        this.shift = shift;
+        this.mask = (int) ((1L << shift) - 1);
+        this.binary = binary;
+        this.wide = wide;
+        this.order = wide != null ? wide.order : binary != null ? binary.order : null;
+    }
+
+    /** The bits a leaf entry leaves for the triangle index when there are {@code parts} parts. */
+    private static int shiftFor(int parts) {
+        return 31 - (parts <= 1 ? 0 : 32 - Integer.numberOfLeadingZeros(parts - 1));
+    }
+
+    /**
+     * Whether {@code parts} parts of at most {@code largest} triangles each, {@code total} in
+     * all, fit one hierarchy: the total within {@link BvhBuilder#MAX_PRIMITIVES} and each
+     * triangle index within the bits a leaf entry leaves it.
+     */
+    public static boolean fits(int parts, int largest, long total) {
+        return parts >= 1 && total <= BvhBuilder.MAX_PRIMITIVES && largest <= 1L << shiftFor(parts);
+    }
+
+    /**
+     * The hierarchy over the triangles of the parts that {@code degenerate} does not mark
+     * (bit {@code t} of {@code degenerate[part]} set: triangle {@code t} of that part is left
+     * out, it can never be hit).
+     *
+     * @throws IllegalArgumentException if the parts do not {@link #fits fit} one hierarchy
+     */
+    public static TriangleBvh build(double[][] positions, int[][] triangles, long[][] degenerate) {
+        BinaryBvh tree = binaryTree(positions, triangles, degenerate);
+        int shift = shiftFor(triangles.length);
+        if (tree == null) {
+            return new TriangleBvh(positions, triangles, shift, null, null);
+        }
+        return VectorSupport.ENABLED ? new TriangleBvh(positions, triangles, shift, null, WideBvh.collapse(tree))
+                : new TriangleBvh(positions, triangles, shift, tree, null);
+    }
+
+    /**
+     * The binary SAH tree that {@link #build} walks or collapses, its {@code order} holding
+     * leaf entries ({@code part << shift | triangle}); null when every triangle is degenerate.
+     *
+     * @throws IllegalArgumentException if the parts do not {@link #fits fit} one hierarchy
+     */
+    public static BinaryBvh binaryTree(double[][] positions, int[][] triangles, long[][] degenerate) {
+        int parts = triangles.length;
+        long total = 0;
+        int largest = 0;
+        for (int[] t : triangles) {
+            total += t.length / 3;
+            largest = Math.max(largest, t.length / 3);
+        }
+        if (!fits(parts, largest, total)) {
+            throw new IllegalArgumentException(parts + " parts of up to " + largest + " triangles (" + total
+                    + " in all) do not fit one hierarchy");
+        }
+        int shift = shiftFor(parts);
+        int n = (int) total;
+        int[] offset = new int[parts + 1];
+        for (int part = 0; part < parts; part++) {
+            offset[part + 1] = offset[part] + triangles[part].length / 3;
+        }
+        // Boxes by dense index (offset of the part + triangle), the builder's input.
+        double[] boxes = new double[6 * n];
+        int[] ids = new int[n];
+        int count = 0;
+        for (int part = 0; part < parts; part++) {
+            double[] p = positions[part];
+            int[] tri = triangles[part];
+            long[] skip = degenerate[part];
+            for (int t = 0, m = tri.length / 3; t < m; t++) {
+                if ((skip[t >>> 6] & 1L << t) != 0) {
+                    continue;
+                }
+                int id = offset[part] + t;
+                ids[count++] = id;
+                int a = 3 * tri[3 * t], b = 3 * tri[3 * t + 1], c = 3 * tri[3 * t + 2];
+                for (int axis = 0; axis < 3; axis++) {
+                    boxes[6 * id + axis] = BvhBuilder.min(p[a + axis], BvhBuilder.min(p[b + axis], p[c + axis]));
+                    boxes[6 * id + 3 + axis] = BvhBuilder.max(p[a + axis], BvhBuilder.max(p[b + axis], p[c + axis]));
+                }
+            }
+        }
+        if (count == 0) {
+            return null;
+        }
+        BinaryBvh tree = BvhBuilder.build(boxes, Arrays.copyOf(ids, count));
+        if (parts > 1) {
+            int[] order = tree.order;
+            for (int k = 0; k < order.length; k++) {
+                int part = Arrays.binarySearch(offset, order[k]);
+                part = part >= 0 ? part : -part - 2; // the last part starting at or before the id
+                while (offset[part + 1] == order[k]) {
+                    part++; // (parts without triangles share an offset)
+                }
+                order[k] = part << shift | order[k] - offset[part];
+            }
+        }
+        return tree;
+    }
+
+    /** The tree walked: a {@link BinaryBvh}, a {@link WideBvh}, or null when no triangle can be hit. */
+    public Object nodes() {
+        return wide != null ? wide : binary;
+    }
+
+    /** The binary tree, when the walks are scalar (else null). */
+    public BinaryBvh binary() {
+        return binary;
+    }
+
+    /** The 4-wide tree, when the walks use the Vector API (else null). */
+    public WideBvh wide() {
+        return wide;
+    }
+
+    /** The part of leaf entry {@code entry}. */
+    public int partOf(int entry) {
+        return entry >>> shift;
+    }
+
+    /** The triangle (within its part) of leaf entry {@code entry}. */
+    public int triangleOf(int entry) {
+        return entry & mask;
+    }
+
+    /**
+     * The nearest hit {@code t ≤ maxDistance} of the ray {@code o + t·d}, or {@code +∞};
+     * with {@code anyHit}, the first hit found. A closest hit is left in {@code stacks}'
+     * winner record. When {@code cost} is not null, {@code cost[0]} counts the boxes and
+     * triangles tested.
+     */
+    public double walk(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance,
+            boolean anyHit, int[] cost, TraversalStack stacks) {
+        return wide != null ? walkWide(ox, oy, oz, dx, dy, dz, maxDistance, anyHit, cost, stacks)
+                : binary != null ? walkBinary(ox, oy, oz, dx, dy, dz, maxDistance, anyHit, cost, stacks)
+                : Double.POSITIVE_INFINITY;
+    }
+
+    /**
+     * The binary walk, front to back: at an inner node both children's boxes are tested, the
+     * nearer entered first and the farther kept with its entry distance; a kept node is dropped
+     * if the nearest hit so far comes before its box.
+     */
+    private double walkBinary(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance,
+            boolean anyHit, int[] cost, TraversalStack stacks) {
+        double ix = 1 / dx, iy = 1 / dy, iz = 1 / dz;
+        int kz = Watertight.axisZ(dx, dy, dz), kx = kz == 2 ? 0 : kz + 1, ky = kx == 2 ? 0 : kx + 1;
+        double sz = 1 / Watertight.axis(kz, dx, dy, dz);
+        double sx = -Watertight.axis(kx, dx, dy, dz) * sz, sy = -Watertight.axis(ky, dx, dy, dz) * sz;
+        double okx = Watertight.axis(kx, ox, oy, oz), oky = Watertight.axis(ky, ox, oy, oz);
+        double okz = Watertight.axis(kz, ox, oy, oz);
+        int negative = BinaryBvh.negativeMask(ix, iy, iz);
+        BinaryBvh bvh = binary;
+        float[] box = bvh.bounds;
+        int[] links = bvh.links;
+        int[] order = this.order;
+        double[][] pos = positions;
+        int[][] tris = triangles;
+        int sh = shift, m = mask;
+        int[] stack = stacks.triangles;
+        double[] entries = stacks.triangleEntries;
+        double best = maxDistance;
+        int bestEntry = -1, tested = 1, top = 0, node = 0;
+        if (BinaryBvh.entry(box, 0, ox, oy, oz, ix, iy, iz, negative, best) == Double.POSITIVE_INFINITY) {
+            node = -1;
+        }
+        while (node >= 0) {
+            int meta = links[2 * node + 1];
+            if (meta < 0) {
+                // Both children's boxes: go on into the nearer, keep the farther for later.
+                int first = node + 1, second = links[2 * node];
+                double t1 = BinaryBvh.entry(box, first, ox, oy, oz, ix, iy, iz, negative, best);
+                double t2 = BinaryBvh.entry(box, second, ox, oy, oz, ix, iy, iz, negative, best);
+                tested += 2;
+                if (t1 <= t2) {
+                    if (t1 != Double.POSITIVE_INFINITY) { // (both +∞ means both missed)
+                        node = first;
+                        if (t2 != Double.POSITIVE_INFINITY) {
+                            stack[top] = second;
+                            entries[top++] = t2;
+                        }
+                        continue;
+                    }
+                } else {
+                    node = second;
+                    if (t1 != Double.POSITIVE_INFINITY) {
+                        stack[top] = first;
+                        entries[top++] = t1;
+                    }
+                    continue;
+                }
+            } else {
+                for (int k = links[2 * node], end = k + meta; k < end; k++) {
+                    int e = order[k];
+                    int[] tri = tris[e >>> sh];
+                    int i = 3 * (e & m);
+                    tested++;
+                    double t = Watertight.intersect(pos[e >>> sh], 3 * tri[i], 3 * tri[i + 1], 3 * tri[i + 2], kx, ky,
+                            kz, okx, oky, okz, sx, sy, sz, best, null);
+                    if (t != Double.POSITIVE_INFINITY) {
+                        best = t;
+                        bestEntry = e;
+                        if (anyHit) {
+                            top = 0;
+                            break;
+                        }
+                    }
+                }
+            }
+            // Pop the nearest pending node that the ray still reaches before the best hit.
+            node = -1;
+            while (top > 0) {
+                top--;
+                if (entries[top] <= best * BinaryBvh.CULL_SCALE) {
+                    node = stack[top];
+                    break;
+                }
+            }
+        }
+        return finish(best, bestEntry, anyHit, tested, cost, stacks, kx, ky, kz, okx, oky, okz, sx, sy, sz);
+    }
+
+    /**
+     * The 4-wide walk: each visit tests a node's four child boxes as one vector operation
+     * ({@link VectorWalk#visit}), which pushes the children entered nearest on top; popping
+     * takes the nearest pending child the ray still reaches before the best hit, walks into it
+     * if it is a node and tests its triangles if it is a leaf.
+     */
+    private double walkWide(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance,
+            boolean anyHit, int[] cost, TraversalStack stacks) {
+        double ix = 1 / dx, iy = 1 / dy, iz = 1 / dz;
+        int kz = Watertight.axisZ(dx, dy, dz), kx = kz == 2 ? 0 : kz + 1, ky = kx == 2 ? 0 : kx + 1;
+        double sz = 1 / Watertight.axis(kz, dx, dy, dz);
+        double sx = -Watertight.axis(kx, dx, dy, dz) * sz, sy = -Watertight.axis(ky, dx, dy, dz) * sz;
+        double okx = Watertight.axis(kx, ox, oy, oz), oky = Watertight.axis(ky, ox, oy, oz);
+        double okz = Watertight.axis(kz, ox, oy, oz);
+        int nx = WideBvh.nearX(ix), ny = WideBvh.nearY(iy), nz = WideBvh.nearZ(iz);
+        WideBvh bvh = wide;
+        int[] order = this.order;
+        double[][] pos = positions;
+        int[][] tris = triangles;
+        int sh = shift, m = mask;
+        int[] stack = stacks.triangles;
+        double[] entries = stacks.triangleEntries;
+        double[] lanes = stacks.lanes;
+        double best = maxDistance;
+        int bestEntry = -1, tested = 0, top = 0, node = 0;
+        walk:
+        while (true) {
+            top = VectorWalk.visit(bvh, node, ox, oy, oz, ix, iy, iz, nx, ny, nz, best * BinaryBvh.CULL_SCALE,
+                    stack, entries, lanes, top);
+            if (cost != null) {
+                tested += bvh.childCount(node);
+            }
+            while (top > 0) {
+                top--;
+                if (entries[top] > best * BinaryBvh.CULL_SCALE) {
+                    continue; // the best hit so far comes before this child's box
+                }
+                int child = stack[top];
+                if (child >= 0) {
+                    node = child;
+                    continue walk;
+                }
+                for (int k = WideBvh.leafFirst(child), end = k + WideBvh.leafCount(child); k < end; k++) {
+                    int e = order[k];
+                    int[] tri = tris[e >>> sh];
+                    int i = 3 * (e & m);
+                    tested++;
+                    double t = Watertight.intersect(pos[e >>> sh], 3 * tri[i], 3 * tri[i + 1], 3 * tri[i + 2], kx, ky,
+                            kz, okx, oky, okz, sx, sy, sz, best, null);
+                    if (t != Double.POSITIVE_INFINITY) {
+                        best = t;
+                        bestEntry = e;
+                        if (anyHit) {
+                            break walk;
+                        }
+                    }
+                }
+            }
+            break;
+        }
+        return finish(best, bestEntry, anyHit, tested, cost, stacks, kx, ky, kz, okx, oky, okz, sx, sy, sz);
+    }
+
+    /**
+     * The end of a walk: counts its work, and for a closest hit leaves the winner in the
+     * record (the same kernel on the winner alone gives the same {@code t}, and its
+     * barycentrics).
+     */
+    private double finish(double best, int bestEntry, boolean anyHit, int tested, int[] cost, TraversalStack stacks,
+            int kx, int ky, int kz, double okx, double oky, double okz, double sx, double sy, double sz) {
+        if (cost != null) {
+            cost[0] += tested;
+        }
+        if (bestEntry < 0) {
+            return Double.POSITIVE_INFINITY;
+        }
+        if (!anyHit) {
+            int part = bestEntry >>> shift, triangle = bestEntry & mask;
+            int[] tri = triangles[part];
+            int i = 3 * triangle;
+            Watertight.intersect(positions[part], 3 * tri[i], 3 * tri[i + 1], 3 * tri[i + 2], kx, ky, kz, okx, oky,
+                    okz, sx, sy, sz, Double.POSITIVE_INFINITY, stacks.hitBary);
+            stacks.hitPart = part;
+            stacks.hitGeometry = tri;
+            stacks.hitTriangle = triangle;
+            stacks.hitT = best;
+        }
+        return best;
+    }
+}
