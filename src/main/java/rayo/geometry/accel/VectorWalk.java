@@ -28,6 +28,7 @@ public final class VectorWalk {
 
     private static final VectorSpecies<Float> F4 = FloatVector.SPECIES_128;
     private static final VectorSpecies<Double> D4 = DoubleVector.SPECIES_256;
+    private static final DoubleVector INFINITY = DoubleVector.broadcast(D4, Double.POSITIVE_INFINITY);
 
     private VectorWalk() {
     }
@@ -66,20 +67,22 @@ public final class VectorWalk {
         VectorMask<Double> entered = t0.compare(VectorOperators.LE, t1.mul(WideBvh.EXIT_SCALE))
                 .and(t0.compare(VectorOperators.LE, cull))
                 .and(t1.compare(VectorOperators.GE, 0));
-        long bits = entered.toLong();
-        if (bits == 0) {
+        if (!entered.anyTrue()) {
             return top;
         }
-        t0.intoArray(lanes, 0);
+        // The entries of the children entered, +∞ for the others. (Not the mask's bits: on JDK 17
+        // VectorMask.toLong is not compiled to one instruction, and boxing the mask cost half the walk.)
+        INFINITY.blend(t0, entered).intoArray(lanes, 0);
         int[] kids = tree.children;
         int first = 4 * node, pushed = 0;
-        do {
-            int c = Long.numberOfTrailingZeros(bits);
-            bits &= bits - 1;
-            stack[top] = kids[first + c];
-            entries[top++] = lanes[c];
-            pushed++;
-        } while (bits != 0);
+        for (int c = 0; c < WideBvh.WIDTH; c++) {
+            double entry = lanes[c];
+            if (entry != Double.POSITIVE_INFINITY) {
+                stack[top] = kids[first + c];
+                entries[top++] = entry;
+                pushed++;
+            }
+        }
         if (pushed > 1) {
             WideBvh.sortPushed(stack, entries, top, pushed);
         }
