@@ -39,7 +39,7 @@ class AccelerationTest {
     void theDescriptionNamesTheWalkAndTheFlagWhenItIsMissing() {
         String d = Acceleration.describe();
         if (Acceleration.usesVectorApi()) {
-            assertTrue(d.contains("4-wide") && d.contains("Vector API"), d);
+            assertTrue(d.contains(rayo.geometry.accel.VectorSupport.WIDTH + "-wide") && d.contains("Vector API"), d);
         } else {
             assertTrue(d.contains("binary") && d.contains("scalar"), d);
             if (ModuleLayer.boot().findModule("jdk.incubator.vector").isEmpty()) {

@@ -74,37 +74,51 @@ class MeshBvhTest {
 
     @ParameterizedTest(name = "{0}")
     @MethodSource("meshes")
-    void theWideTreeKeepsItsInvariants(String name, Mesh mesh) {
+    void theWideTreesKeepTheirInvariants(String name, Mesh mesh) {
         BinaryBvh binary = mesh.buildTree();
-        WideBvh wide = WideBvh.collapse(binary);
-        assertTrue(wide.order == binary.order, "the wide tree shares the binary tree's leaf order");
-        int[] seen = new int[mesh.getTriangleCount()];
-        int[] nodesSeen = new int[wide.nodeCount()];
-        int depth = checkWideNode(mesh, wide, 0, seen, nodesSeen);
-        for (int tri = 0; tri < seen.length; tri++) {
-            assertEquals(mesh.isDegenerate(tri) ? 0 : 1, seen[tri], "triangle " + tri + " appears once unless degenerate");
+        for (int width : new int[] {4, 8}) {
+            WideBvh wide = WideBvh.collapse(binary, width);
+            assertEquals(width, wide.width);
+            assertTrue(wide.order == binary.order, "the wide tree shares the binary tree's leaf order");
+            int[] seen = new int[mesh.getTriangleCount()];
+            int[] nodesSeen = new int[wide.nodeCount()];
+            int depth = checkWideNode(mesh, wide, 0, seen, nodesSeen);
+            for (int tri = 0; tri < seen.length; tri++) {
+                assertEquals(mesh.isDegenerate(tri) ? 0 : 1, seen[tri], "triangle " + tri + " appears once unless degenerate");
+            }
+            for (int n = 0; n < nodesSeen.length; n++) {
+                assertEquals(1, nodesSeen[n], "node " + n + " is reached once");
+            }
+            assertTrue(depth <= binary.depth + 1, "no deeper than the binary tree: " + depth + " > " + binary.depth);
+            assertTrue(wide.stackNeed <= TraversalStack.WIDE_SIZE, "the walk's stack fits");
+            assertTrue(wide.nodeCount() <= Math.max(1, binary.nodeCount() / 2),
+                    wide.nodeCount() + " wide nodes for " + binary.nodeCount() + " binary ones");
+            for (int near : new int[] {wide.nearX(1), wide.nearX(-1), wide.nearY(1), wide.nearY(-1), wide.nearZ(1),
+                    wide.nearZ(-1)}) {
+                assertEquals(near, wide.far(wide.far(near)), "far of far is near");
+                assertEquals(3 * width, Math.abs(wide.far(near) - near), "near and far of one axis are 3w apart");
+            }
         }
-        for (int n = 0; n < nodesSeen.length; n++) {
-            assertEquals(1, nodesSeen[n], "node " + n + " is reached once");
-        }
-        assertTrue(depth <= binary.depth + 1, "no deeper than the binary tree: " + depth + " > " + binary.depth);
-        assertTrue(wide.stackNeed <= TraversalStack.SIZE, "the walk's stack fits");
-        assertTrue(wide.nodeCount() <= Math.max(1, binary.nodeCount() / 2),
-                wide.nodeCount() + " wide nodes for " + binary.nodeCount() + " binary ones");
+    }
+
+    @Test
+    void aWideTreeIsFourOrEightWide() {
+        BinaryBvh binary = TestMeshes.sphere(6, 12, 1).buildTree();
+        org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class, () -> WideBvh.collapse(binary, 6));
     }
 
     /** Checks a wide node and below; returns the depth below it in nodes (1 for a node of leaves). */
     private static int checkWideNode(Mesh mesh, WideBvh wide, int node, int[] seen, int[] nodesSeen) {
         nodesSeen[node]++;
-        int depth = 0, used = 0;
+        int w = wide.width, depth = 0, used = 0;
         boolean emptySeen = false;
-        for (int c = 0; c < WideBvh.WIDTH; c++) {
-            int child = wide.children[WideBvh.WIDTH * node + c];
-            int b = WideBvh.BOX_FLOATS * node + c;
+        for (int c = 0; c < w; c++) {
+            int child = wide.children[w * node + c];
+            int b = 6 * w * node + c;
             if (child == WideBvh.EMPTY) {
                 emptySeen = true;
                 assertEquals(Float.POSITIVE_INFINITY, wide.boxes[b], "an empty slot's box is empty");
-                assertEquals(Float.NEGATIVE_INFINITY, wide.boxes[b + 12], "an empty slot's box is empty");
+                assertEquals(Float.NEGATIVE_INFINITY, wide.boxes[b + 3 * w], "an empty slot's box is empty");
                 continue;
             }
             assertTrue(!emptySeen, "empty slots come last");
@@ -123,7 +137,7 @@ class MeshBvhTest {
                     Vector3 v = mesh.getVertex(mesh.getTriangleVertex(tri, corner));
                     double[] x = {v.x(), v.y(), v.z()};
                     for (int a = 0; a < 3; a++) {
-                        assertTrue(wide.boxes[b + 4 * a] < x[a] && x[a] < wide.boxes[b + 12 + 4 * a],
+                        assertTrue(wide.boxes[b + w * a] < x[a] && x[a] < wide.boxes[b + 3 * w + w * a],
                                 "the child box strictly contains triangle " + tri);
                     }
                 }

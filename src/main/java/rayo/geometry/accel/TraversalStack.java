@@ -14,15 +14,18 @@ package rayo.geometry.accel;
  * hit of a scene can be turned into a {@code CollisionData} without walking the winner's tree
  * a second time.
  *
- * <p>{@value #SIZE} slots always suffice: {@link BvhBuilder} bounds the depth at
+ * <p>The sizes always suffice: {@link BvhBuilder} bounds the depth at
  * {@code MAX_SAH_DEPTH + ⌈log₂ n⌉ ≤ 48 + 27 = 75}; a binary walk keeps at most one node
- * pending per level, a 4-wide walk ({@link WideBvh}, no deeper than the binary tree it
- * collapses) at most three per level plus the four of its last node: {@code 3·76 + 4 = 232}.
+ * pending per level ({@value #SIZE}), a {@code w}-wide walk ({@link WideBvh}, no deeper than
+ * the binary tree it collapses) at most {@code w − 1} per level plus the {@code w} of its last
+ * node ({@value #WIDE_SIZE} for {@code w = 8}).
  */
 public final class TraversalStack {
 
-    /** Slots per stack. */
-    public static final int SIZE = 256;
+    /** Slots of the stack of the walk over objects (always binary). */
+    public static final int SIZE = 128;
+    /** Slots of the stack of a walk over triangles, binary or wide: {@code 7·76 + 8 = 540} at most. */
+    public static final int WIDE_SIZE = 544;
 
     private static final ThreadLocal<TraversalStack> STACKS = ThreadLocal.withInitial(TraversalStack::new);
 
@@ -36,13 +39,13 @@ public final class TraversalStack {
     public final int[] objects = new int[SIZE];
     /** The walk over objects: their entry distances. */
     public final double[] objectEntries = new double[SIZE];
-    /** The walk inside a mesh: pending nodes. */
-    public final int[] triangles = new int[SIZE];
+    /** The walk inside a mesh: pending nodes ({@link #WIDE_SIZE}: room for an 8-wide walk). */
+    public final int[] triangles = new int[WIDE_SIZE];
     /** The walk inside a mesh: their entry distances. */
-    public final double[] triangleEntries = new double[SIZE];
+    public final double[] triangleEntries = new double[WIDE_SIZE];
 
     /** Scratch for the four entry distances of a {@link VectorWalk#visit}. */
-    public final double[] lanes = new double[WideBvh.WIDTH];
+    public final double[] lanes = new double[WideBvh.MAX_WIDTH];
 
     /** The winner record of the last walk over objects: the index of the object hit. */
     public int hitObject;

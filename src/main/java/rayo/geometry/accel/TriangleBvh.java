@@ -73,7 +73,7 @@ public final class TriangleBvh {
         if (tree == null) {
             return new TriangleBvh(positions, triangles, shift, null, null);
         }
-        return VectorSupport.ENABLED ? new TriangleBvh(positions, triangles, shift, null, WideBvh.collapse(tree))
+        return VectorSupport.ENABLED ? new TriangleBvh(positions, triangles, shift, null, WideBvh.collapse(tree, VectorSupport.WIDTH))
                 : new TriangleBvh(positions, triangles, shift, tree, null);
     }
 
@@ -276,8 +276,10 @@ public final class TriangleBvh {
         double sx = -Watertight.axis(kx, dx, dy, dz) * sz, sy = -Watertight.axis(ky, dx, dy, dz) * sz;
         double okx = Watertight.axis(kx, ox, oy, oz), oky = Watertight.axis(ky, ox, oy, oz);
         double okz = Watertight.axis(kz, ox, oy, oz);
-        int nx = WideBvh.nearX(ix), ny = WideBvh.nearY(iy), nz = WideBvh.nearZ(iz);
         WideBvh bvh = wide;
+        int nx = bvh.nearX(ix), ny = bvh.nearY(iy), nz = bvh.nearZ(iz);
+        int fx = bvh.far(nx), fy = bvh.far(ny), fz = bvh.far(nz);
+        boolean eight = bvh.width == 8;
         int[] order = this.order;
         double[][] pos = positions;
         int[][] tris = triangles;
@@ -289,8 +291,12 @@ public final class TriangleBvh {
         int bestEntry = -1, tested = 0, top = 0, node = 0;
         walk:
         while (true) {
-            top = VectorWalk.visit(bvh, node, ox, oy, oz, ix, iy, iz, nx, ny, nz, best * BinaryBvh.CULL_SCALE,
-                    stack, entries, lanes, top);
+            double cull = best * BinaryBvh.CULL_SCALE;
+            top = eight
+                    ? VectorWalk.visit8(bvh, node, ox, oy, oz, ix, iy, iz, nx, ny, nz, fx, fy, fz, cull, stack, entries,
+                            lanes, top)
+                    : VectorWalk.visit4(bvh, node, ox, oy, oz, ix, iy, iz, nx, ny, nz, fx, fy, fz, cull, stack, entries,
+                            lanes, top);
             if (cost != null) {
                 tested += bvh.childCount(node);
             }

@@ -19,6 +19,13 @@ public final class VectorSupport {
     /** Whether the walks of this run use the 4-wide tree and {@link VectorWalk}. */
     public static final boolean ENABLED = decide();
 
+    /**
+     * The children per node of the wide trees: 8 on a machine with 512-bit vectors (AVX-512),
+     * 4 with 256-bit ones (AVX2); {@code -Drayo.vector.width=4} or {@code 8} chooses. 0 when
+     * the vector walk is off.
+     */
+    public static final int WIDTH = width();
+
     /** Why the vector walk is on or off, in a sentence (for the renderer's banner and the README). */
     public static final String REASON = reason();
 
@@ -36,13 +43,27 @@ public final class VectorSupport {
         }
     }
 
+    private static int width() {
+        if (!ENABLED) {
+            return 0;
+        }
+        String asked = System.getProperty("rayo.vector.width");
+        if (asked != null) {
+            if (!asked.equals("4") && !asked.equals("8")) {
+                throw new IllegalArgumentException("-Drayo.vector.width must be 4 or 8, not " + asked);
+            }
+            return Integer.parseInt(asked);
+        }
+        return VectorWalk.nativeTreeWidth();
+    }
+
     private static boolean moduleLoaded() {
         return ModuleLayer.boot().findModule(MODULE).isPresent();
     }
 
     private static String reason() {
         if (ENABLED) {
-            return "4-wide BVH with Vector API box tests (" + MODULE + ")";
+            return WIDTH + "-wide BVH with Vector API box tests (" + MODULE + ")";
         }
         if ("false".equalsIgnoreCase(System.getProperty("rayo.vector"))) {
             return "binary BVH with scalar box tests (-Drayo.vector=false)";

@@ -28,7 +28,10 @@ public final class VectorWalk {
 
     private static final VectorSpecies<Float> F4 = FloatVector.SPECIES_128;
     private static final VectorSpecies<Double> D4 = DoubleVector.SPECIES_256;
-    private static final DoubleVector INFINITY = DoubleVector.broadcast(D4, Double.POSITIVE_INFINITY);
+    private static final VectorSpecies<Float> F8 = FloatVector.SPECIES_256;
+    private static final VectorSpecies<Double> D8 = DoubleVector.SPECIES_512;
+    private static final DoubleVector INFINITY4 = DoubleVector.broadcast(D4, Double.POSITIVE_INFINITY);
+    private static final DoubleVector INFINITY8 = DoubleVector.broadcast(D8, Double.POSITIVE_INFINITY);
 
     private VectorWalk() {
     }
@@ -41,29 +44,37 @@ public final class VectorWalk {
         return DoubleVector.SPECIES_PREFERRED.vectorBitSize() >= D4.vectorBitSize();
     }
 
+    /** The widest tree this machine tests in one vector operation: 8 with 512-bit vectors (AVX-512), else 4. */
+    static int nativeTreeWidth() {
+        return DoubleVector.SPECIES_PREFERRED.vectorBitSize() >= D8.vectorBitSize() ? 8 : 4;
+    }
+
     /**
-     * Tests the four child boxes of node {@code node} of {@code tree} and pushes the children
-     * entered on {@code stack} (with their entry distances in {@code entries}), sorted so that
-     * the nearest is on top; returns the new top. {@code lanes} is scratch of four doubles.
+     * Tests the 4 child boxes of node {@code node} of {@code tree} (a 4-wide tree) and
+     * pushes the children entered on {@code stack} (with their entry distances in
+     * {@code entries}), sorted so that the nearest is on top; returns the new top.
+     * {@code lanes} is scratch of at least 4 doubles.
      *
      * @param nx the near x face's offset, {@link WideBvh#nearX}; likewise {@code ny}, {@code nz}
+     * @param fx the far x face's offset, {@link WideBvh#far}; likewise {@code fy}, {@code fz}
      * @param cull the farthest entry still worth entering: the best hit so far times
      *     {@link BinaryBvh#CULL_SCALE}
      */
-    public static int visit(WideBvh tree, int node, double ox, double oy, double oz, double ix, double iy, double iz,
-            int nx, int ny, int nz, double cull, int[] stack, double[] entries, double[] lanes, int top) {
+    public static int visit4(WideBvh tree, int node, double ox, double oy, double oz, double ix, double iy,
+            double iz, int nx, int ny, int nz, int fx, int fy, int fz, double cull, int[] stack, double[] entries,
+            double[] lanes, int top) {
         float[] box = tree.boxes;
-        int base = WideBvh.BOX_FLOATS * node;
+        int base = 6 * 4 * node;
         DoubleVector vox = DoubleVector.broadcast(D4, ox), voy = DoubleVector.broadcast(D4, oy);
         DoubleVector voz = DoubleVector.broadcast(D4, oz);
         DoubleVector vix = DoubleVector.broadcast(D4, ix), viy = DoubleVector.broadcast(D4, iy);
         DoubleVector viz = DoubleVector.broadcast(D4, iz);
-        DoubleVector t0 = load(box, base + nx).sub(vox).mul(vix)
-                .max(load(box, base + ny).sub(voy).mul(viy))
-                .max(load(box, base + nz).sub(voz).mul(viz));
-        DoubleVector t1 = load(box, base + WideBvh.farX(nx)).sub(vox).mul(vix)
-                .min(load(box, base + WideBvh.farY(ny)).sub(voy).mul(viy))
-                .min(load(box, base + WideBvh.farZ(nz)).sub(voz).mul(viz));
+        DoubleVector t0 = load4(box, base + nx).sub(vox).mul(vix)
+                .max(load4(box, base + ny).sub(voy).mul(viy))
+                .max(load4(box, base + nz).sub(voz).mul(viz));
+        DoubleVector t1 = load4(box, base + fx).sub(vox).mul(vix)
+                .min(load4(box, base + fy).sub(voy).mul(viy))
+                .min(load4(box, base + fz).sub(voz).mul(viz));
         VectorMask<Double> entered = t0.compare(VectorOperators.LE, t1.mul(WideBvh.EXIT_SCALE))
                 .and(t0.compare(VectorOperators.LE, cull))
                 .and(t1.compare(VectorOperators.GE, 0));
@@ -72,10 +83,52 @@ public final class VectorWalk {
         }
         // The entries of the children entered, +∞ for the others. (Not the mask's bits: on JDK 17
         // VectorMask.toLong is not compiled to one instruction, and boxing the mask cost half the walk.)
-        INFINITY.blend(t0, entered).intoArray(lanes, 0);
-        int[] kids = tree.children;
-        int first = 4 * node, pushed = 0;
-        for (int c = 0; c < WideBvh.WIDTH; c++) {
+        INFINITY4.blend(t0, entered).intoArray(lanes, 0);
+        return push(tree.children, 4 * node, 4, stack, entries, lanes, top);
+    }
+
+    /**
+     * Tests the 8 child boxes of node {@code node} of {@code tree} (a 8-wide tree) and
+     * pushes the children entered on {@code stack} (with their entry distances in
+     * {@code entries}), sorted so that the nearest is on top; returns the new top.
+     * {@code lanes} is scratch of at least 8 doubles.
+     *
+     * @param nx the near x face's offset, {@link WideBvh#nearX}; likewise {@code ny}, {@code nz}
+     * @param fx the far x face's offset, {@link WideBvh#far}; likewise {@code fy}, {@code fz}
+     * @param cull the farthest entry still worth entering: the best hit so far times
+     *     {@link BinaryBvh#CULL_SCALE}
+     */
+    public static int visit8(WideBvh tree, int node, double ox, double oy, double oz, double ix, double iy,
+            double iz, int nx, int ny, int nz, int fx, int fy, int fz, double cull, int[] stack, double[] entries,
+            double[] lanes, int top) {
+        float[] box = tree.boxes;
+        int base = 6 * 8 * node;
+        DoubleVector vox = DoubleVector.broadcast(D8, ox), voy = DoubleVector.broadcast(D8, oy);
+        DoubleVector voz = DoubleVector.broadcast(D8, oz);
+        DoubleVector vix = DoubleVector.broadcast(D8, ix), viy = DoubleVector.broadcast(D8, iy);
+        DoubleVector viz = DoubleVector.broadcast(D8, iz);
+        DoubleVector t0 = load8(box, base + nx).sub(vox).mul(vix)
+                .max(load8(box, base + ny).sub(voy).mul(viy))
+                .max(load8(box, base + nz).sub(voz).mul(viz));
+        DoubleVector t1 = load8(box, base + fx).sub(vox).mul(vix)
+                .min(load8(box, base + fy).sub(voy).mul(viy))
+                .min(load8(box, base + fz).sub(voz).mul(viz));
+        VectorMask<Double> entered = t0.compare(VectorOperators.LE, t1.mul(WideBvh.EXIT_SCALE))
+                .and(t0.compare(VectorOperators.LE, cull))
+                .and(t1.compare(VectorOperators.GE, 0));
+        if (!entered.anyTrue()) {
+            return top;
+        }
+        // The entries of the children entered, +∞ for the others. (Not the mask's bits: on JDK 17
+        // VectorMask.toLong is not compiled to one instruction, and boxing the mask cost half the walk.)
+        INFINITY8.blend(t0, entered).intoArray(lanes, 0);
+        return push(tree.children, 8 * node, 8, stack, entries, lanes, top);
+    }
+
+    /** Pushes the children whose entry in {@code lanes} is finite, then sorts them nearest on top. */
+    private static int push(int[] kids, int first, int width, int[] stack, double[] entries, double[] lanes, int top) {
+        int pushed = 0;
+        for (int c = 0; c < width; c++) {
             double entry = lanes[c];
             if (entry != Double.POSITIVE_INFINITY) {
                 stack[top] = kids[first + c];
@@ -90,7 +143,12 @@ public final class VectorWalk {
     }
 
     /** Four floats of a node's boxes, widened to doubles (exactly). */
-    private static DoubleVector load(float[] box, int offset) {
+    private static DoubleVector load4(float[] box, int offset) {
         return (DoubleVector) FloatVector.fromArray(F4, box, offset).convertShape(VectorOperators.F2D, D4, 0);
+    }
+
+    /** Eight floats of a node's boxes, widened to doubles (exactly). */
+    private static DoubleVector load8(float[] box, int offset) {
+        return (DoubleVector) FloatVector.fromArray(F8, box, offset).convertShape(VectorOperators.F2D, D8, 0);
     }
 }

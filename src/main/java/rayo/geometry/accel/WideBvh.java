@@ -2,27 +2,27 @@ package rayo.geometry.accel;
 
 
 /**
- * A 4-wide bounding volume hierarchy (a "BVH4", as Embree's) in flat arrays, collapsed from a
- * binary SAH tree ({@link BinaryBvh}): every node holds the boxes of up to four children side
- * by side, so one visit tests four boxes that sit in two cache lines, and a ray walks about
- * half as many nodes as in the binary tree.
+ * A wide bounding volume hierarchy ({@code w} = 4 or 8 children per node, Embree's "BVH4" and
+ * "BVH8") in flat arrays, collapsed from a binary SAH tree ({@link BinaryBvh}): every node
+ * holds the boxes of up to {@code w} children side by side, so one visit tests {@code w}
+ * boxes at once and a ray walks far fewer nodes than in the binary tree.
  *
  * <p>Node {@code n} takes
  * <ul>
- * <li>{@code boxes[24n .. 24n+23]}, the children's boxes "structure of arrays":
- *     {@code minX[0..3], minY[0..3], minZ[0..3], maxX[0..3], maxY[0..3], maxZ[0..3]} as floats,
- *     rounded outward as {@link BvhBuilder} rounds them (96 bytes);</li>
- * <li>{@code children[4n .. 4n+3]}: {@code c ≥ 0} is an inner node, {@code c < 0} a leaf of
+ * <li>{@code boxes[6wn .. 6wn+6w−1]}, the children's boxes "structure of arrays":
+ *     {@code minX[0..w−1], minY[..], minZ[..], maxX[..], maxY[..], maxZ[..]} as floats,
+ *     rounded outward as {@link BvhBuilder} rounds them ({@code 24w} bytes);</li>
+ * <li>{@code children[wn .. wn+w−1]}: {@code c ≥ 0} is an inner node, {@code c < 0} a leaf of
  *     {@link #leafCount(int) count} primitives at {@link #leafFirst(int) first} in the leaf
  *     order; an empty slot is {@link #EMPTY}, with an empty box that no ray meets
- *     ({@code min = +∞}, {@code max = −∞}) (16 bytes).</li>
+ *     ({@code min = +∞}, {@code max = −∞}) ({@code 4w} bytes).</li>
  * </ul>
- * 112 bytes per node. {@code order[first .. first+count−1]} are the primitive ids of a leaf.
- * The root is node 0; a tree of a single leaf is a root with that leaf in slot 0.
+ * {@code 28w} bytes per node. {@code order[first .. first+count−1]} are the primitive ids of
+ * a leaf. The root is node 0; a tree of a single leaf is a root with that leaf in slot 0.
  *
  * <p><b>Collapsing</b> (Wald, Benthin and Boulos, "Getting rid of packets", 2008; pbrt-v4 and
  * Embree build wide trees the same way): the children of a wide node start as the two
- * children of a binary node; while there are fewer than four, the inner child of largest
+ * children of a binary node; while there are fewer than {@code w}, the inner child of largest
  * surface area is replaced by its own two children. Child slots keep the binary tree's
  * left-to-right order.
  *
@@ -40,10 +40,8 @@ package rayo.geometry.accel;
  */
 public final class WideBvh {
 
-    /** The children per node. */
-    public static final int WIDTH = 4;
-    /** The floats of one node's boxes. */
-    public static final int BOX_FLOATS = 6 * WIDTH;
+    /** The widest node: {@link TraversalStack} is sized for it. */
+    public static final int MAX_WIDTH = 8;
     /** An empty child slot: a leaf of no primitives behind an empty box. */
     public static final int EMPTY = -1;
     /** The most primitives a tree can hold: leaf starts are stored in 27 bits. */
@@ -53,42 +51,34 @@ public final class WideBvh {
     /** The slack of the comparison of a box entry with the best hit so far. */
     public static final double CULL_SCALE = BinaryBvh.CULL_SCALE;
 
-    /** The children's boxes, 24 floats per node (see the class comment). */
+    /** The children per node, {@code w}: 4 or 8. */
+    public final int width;
+    /** The children's boxes, {@code 6w} floats per node (see the class comment). */
     public final float[] boxes;
-    /** The children, 4 per node: inner node index, leaf code, or {@link #EMPTY}. */
+    /** The children, {@code w} per node: inner node index, leaf code, or {@link #EMPTY}. */
     public final int[] children;
     /** The primitive ids in leaf order. */
     public final int[] order;
-    /** The most nodes a walk can keep pending: three per level, plus the four of the last node. */
+    /** The most nodes a walk can keep pending: {@code w − 1} per level, plus the {@code w} of the last node. */
     public final int stackNeed;
 
-    private WideBvh(float[] boxes, int[] children, int[] order, int stackNeed) {
+    private WideBvh(int width, float[] boxes, int[] children, int[] order, int stackNeed) {
+        this.width = width;
         this.boxes = boxes;
         this.children = children;
         this.order = order;
         this.stackNeed = stackNeed;
     }
 
-    /**
-     * The 4-wide tree over the primitives {@code ids} with boxes {@code boxes[6·id .. 6·id+5]}:
-     * the binary SAH tree of {@link BvhBuilder#build}, collapsed.
-     *
-     * @throws IllegalArgumentException if {@code ids} is empty or longer than {@link #MAX_PRIMITIVES}
-     */
-    public static WideBvh build(double[] boxes, int[] ids) {
-        if (ids.length > MAX_PRIMITIVES) {
-            throw new IllegalArgumentException("a hierarchy holds at most " + MAX_PRIMITIVES + " primitives, not "
-                    + ids.length);
+    /** The binary tree {@code binary} collapsed into one {@code width} wide (4 or 8), sharing its leaf order. */
+    public static WideBvh collapse(BinaryBvh binary, int width) {
+        if (width != 4 && width != MAX_WIDTH) {
+            throw new IllegalArgumentException("a wide tree has 4 or 8 children per node, not " + width);
         }
-        return collapse(BvhBuilder.build(boxes, ids));
-    }
-
-    /** The binary tree {@code binary} collapsed into a 4-wide one (sharing its leaf order). */
-    public static WideBvh collapse(BinaryBvh binary) {
         int binaryNodes = binary.nodeCount();
         // A wide node absorbs at least one binary inner node; a tree of one leaf still gets a root.
         int capacity = Math.max(1, binaryNodes / 2 + 1);
-        Collapser c = new Collapser(binary, capacity);
+        Collapser c = new Collapser(binary, width, capacity);
         if (binary.links[1] >= 0) { // the root is a leaf
             int root = c.newNode();
             c.setChild(root, 0, 0);
@@ -96,20 +86,20 @@ public final class WideBvh {
             c.wide(0, 0);
         }
         int n = c.count;
-        return new WideBvh(java.util.Arrays.copyOf(c.boxes, BOX_FLOATS * n), java.util.Arrays.copyOf(c.children, WIDTH * n),
-                binary.order, 3 * (c.depth + 1) + WIDTH);
+        return new WideBvh(width, java.util.Arrays.copyOf(c.boxes, 6 * width * n),
+                java.util.Arrays.copyOf(c.children, width * n), binary.order, (width - 1) * (c.depth + 1) + width);
     }
 
     /** The number of nodes. */
     public int nodeCount() {
-        return children.length / WIDTH;
+        return children.length / width;
     }
 
     /** The children of node {@code node} that are not empty slots: the boxes a visit of it tests. */
     public int childCount(int node) {
         int n = 0;
-        for (int c = 0; c < WIDTH; c++) {
-            n += children[WIDTH * node + c] == EMPTY ? 0 : 1;
+        for (int c = 0; c < width; c++) {
+            n += children[width * node + c] == EMPTY ? 0 : 1;
         }
         return n;
     }
@@ -133,34 +123,25 @@ public final class WideBvh {
         return ~(first << 4 | count);
     }
 
-    /** Offset of the near x face within a node's 24 floats: {@code minX} (0) or, when {@code d_x < 0}, {@code maxX} (12). */
-    public static int nearX(double invDx) {
-        return invDx < 0 ? 12 : 0;
+    /** Offset of the near x face within a node's {@code 6w} floats: {@code minX} (0) or, when {@code d_x < 0}, {@code maxX} ({@code 3w}). */
+    public int nearX(double invDx) {
+        return invDx < 0 ? 3 * width : 0;
     }
 
-    /** Offset of the near y face: {@code minY} (4) or, when {@code d_y < 0}, {@code maxY} (16). */
-    public static int nearY(double invDy) {
-        return invDy < 0 ? 16 : 4;
+    /** Offset of the near y face: {@code minY} ({@code w}) or, when {@code d_y < 0}, {@code maxY} ({@code 4w}). */
+    public int nearY(double invDy) {
+        return invDy < 0 ? 4 * width : width;
     }
 
-    /** Offset of the near z face: {@code minZ} (8) or, when {@code d_z < 0}, {@code maxZ} (20). */
-    public static int nearZ(double invDz) {
-        return invDz < 0 ? 20 : 8;
+    /** Offset of the near z face: {@code minZ} ({@code 2w}) or, when {@code d_z < 0}, {@code maxZ} ({@code 5w}). */
+    public int nearZ(double invDz) {
+        return invDz < 0 ? 5 * width : 2 * width;
     }
 
-    /** The far face for near offset {@code nearX}. */
-    public static int farX(int nearX) {
-        return 12 - nearX;
-    }
-
-    /** The far face for near offset {@code nearY}. */
-    public static int farY(int nearY) {
-        return 20 - nearY;
-    }
-
-    /** The far face for near offset {@code nearZ}. */
-    public static int farZ(int nearZ) {
-        return 28 - nearZ;
+    /** The far face of the axis whose near face is at offset {@code near}: the other of its min and max. */
+    public int far(int near) {
+        int axisMin = near % (3 * width);
+        return near < 3 * width ? axisMin + 3 * width : axisMin;
     }
 
     /**
@@ -185,55 +166,54 @@ public final class WideBvh {
     /** Builds the wide nodes from the binary tree, depth first. */
     private static final class Collapser {
         final BinaryBvh bin;
+        final int w;
         float[] boxes;
         int[] children;
         int count;
         int depth;
 
-        Collapser(BinaryBvh bin, int capacity) {
+        Collapser(BinaryBvh bin, int width, int capacity) {
             this.bin = bin;
-            this.boxes = new float[BOX_FLOATS * capacity];
-            this.children = new int[WIDTH * capacity];
+            this.w = width;
+            this.boxes = new float[6 * width * capacity];
+            this.children = new int[width * capacity];
         }
 
         int newNode() {
-            if (count * WIDTH == children.length) {
+            if (count * w == children.length) {
                 children = java.util.Arrays.copyOf(children, 2 * children.length);
                 boxes = java.util.Arrays.copyOf(boxes, 2 * boxes.length);
             }
             int node = count++;
-            for (int c = 0; c < WIDTH; c++) {
-                children[WIDTH * node + c] = EMPTY;
-                int b = BOX_FLOATS * node + c;
-                boxes[b] = boxes[b + 4] = boxes[b + 8] = Float.POSITIVE_INFINITY;
-                boxes[b + 12] = boxes[b + 16] = boxes[b + 20] = Float.NEGATIVE_INFINITY;
+            for (int c = 0; c < w; c++) {
+                children[w * node + c] = EMPTY;
+                int b = 6 * w * node + c;
+                boxes[b] = boxes[b + w] = boxes[b + 2 * w] = Float.POSITIVE_INFINITY;
+                boxes[b + 3 * w] = boxes[b + 4 * w] = boxes[b + 5 * w] = Float.NEGATIVE_INFINITY;
             }
             return node;
         }
 
         /** Puts binary node {@code binaryNode} (its box, and what it becomes) in slot {@code slot} of {@code node}. */
         void setChild(int node, int slot, int binaryNode) {
-            int b = BOX_FLOATS * node + slot, s = 6 * binaryNode;
+            int b = 6 * w * node + slot, s = 6 * binaryNode;
             float[] nb = bin.bounds;
-            boxes[b] = nb[s];
-            boxes[b + 4] = nb[s + 1];
-            boxes[b + 8] = nb[s + 2];
-            boxes[b + 12] = nb[s + 3];
-            boxes[b + 16] = nb[s + 4];
-            boxes[b + 20] = nb[s + 5];
+            for (int k = 0; k < 6; k++) {
+                boxes[b + k * w] = nb[s + k];
+            }
             int meta = bin.links[2 * binaryNode + 1];
             // An inner child's index is set once its own wide node exists (see wide).
-            children[WIDTH * node + slot] = meta >= 0 ? leafCode(bin.links[2 * binaryNode], meta) : EMPTY;
+            children[w * node + slot] = meta >= 0 ? leafCode(bin.links[2 * binaryNode], meta) : EMPTY;
         }
 
         /** Makes the wide node for binary inner node {@code binaryNode}; returns its index. */
         int wide(int binaryNode, int level) {
             depth = Math.max(depth, level);
-            int[] slots = new int[WIDTH];
+            int[] slots = new int[w];
             int n = 2;
             slots[0] = binaryNode + 1;
             slots[1] = bin.links[2 * binaryNode];
-            while (n < WIDTH) {
+            while (n < w) {
                 int pick = -1;
                 double largest = -1;
                 for (int i = 0; i < n; i++) {
@@ -261,7 +241,7 @@ public final class WideBvh {
             for (int i = 0; i < n; i++) {
                 if (bin.links[2 * slots[i] + 1] < 0) {
                     int child = wide(slots[i], level + 1);
-                    children[WIDTH * node + i] = child;
+                    children[w * node + i] = child;
                 }
             }
             return node;
