@@ -279,7 +279,7 @@ public final class TriangleBvh {
         WideBvh bvh = wide;
         int nx = bvh.nearX(ix), ny = bvh.nearY(iy), nz = bvh.nearZ(iz);
         int fx = bvh.far(nx), fy = bvh.far(ny), fz = bvh.far(nz);
-        boolean eight = bvh.width == 8;
+        boolean eight = bvh.width == 8, sorted = !anyHit;
         int[] order = this.order;
         double[][] pos = positions;
         int[][] tris = triangles;
@@ -293,10 +293,10 @@ public final class TriangleBvh {
         while (true) {
             double cull = best * BinaryBvh.CULL_SCALE;
             top = eight
-                    ? VectorWalk.visit8(bvh, node, ox, oy, oz, ix, iy, iz, nx, ny, nz, fx, fy, fz, cull, stack, entries,
-                            lanes, top)
-                    : VectorWalk.visit4(bvh, node, ox, oy, oz, ix, iy, iz, nx, ny, nz, fx, fy, fz, cull, stack, entries,
-                            lanes, top);
+                    ? VectorWalk.visit8(bvh, node, ox, oy, oz, ix, iy, iz, nx, ny, nz, fx, fy, fz, cull, sorted, stack,
+                            entries, lanes, top)
+                    : VectorWalk.visit4(bvh, node, ox, oy, oz, ix, iy, iz, nx, ny, nz, fx, fy, fz, cull, sorted, stack,
+                            entries, lanes, top);
             if (cost != null) {
                 tested += bvh.childCount(node);
             }

@@ -59,10 +59,11 @@ public final class VectorWalk {
      * @param fx the far x face's offset, {@link WideBvh#far}; likewise {@code fy}, {@code fz}
      * @param cull the farthest entry still worth entering: the best hit so far times
      *     {@link BinaryBvh#CULL_SCALE}
+     * @param sorted whether the children pushed must be sorted nearest on top
      */
     public static int visit4(WideBvh tree, int node, double ox, double oy, double oz, double ix, double iy,
-            double iz, int nx, int ny, int nz, int fx, int fy, int fz, double cull, int[] stack, double[] entries,
-            double[] lanes, int top) {
+            double iz, int nx, int ny, int nz, int fx, int fy, int fz, double cull, boolean sorted, int[] stack,
+            double[] entries, double[] lanes, int top) {
         float[] box = tree.boxes;
         int base = 6 * 4 * node;
         DoubleVector vox = DoubleVector.broadcast(D4, ox), voy = DoubleVector.broadcast(D4, oy);
@@ -84,7 +85,7 @@ public final class VectorWalk {
         // The entries of the children entered, +∞ for the others. (Not the mask's bits: on JDK 17
         // VectorMask.toLong is not compiled to one instruction, and boxing the mask cost half the walk.)
         INFINITY4.blend(t0, entered).intoArray(lanes, 0);
-        return push(tree.children, 4 * node, 4, stack, entries, lanes, top);
+        return push(tree.children, 4 * node, 4, sorted, stack, entries, lanes, top);
     }
 
     /**
@@ -97,10 +98,11 @@ public final class VectorWalk {
      * @param fx the far x face's offset, {@link WideBvh#far}; likewise {@code fy}, {@code fz}
      * @param cull the farthest entry still worth entering: the best hit so far times
      *     {@link BinaryBvh#CULL_SCALE}
+     * @param sorted whether the children pushed must be sorted nearest on top
      */
     public static int visit8(WideBvh tree, int node, double ox, double oy, double oz, double ix, double iy,
-            double iz, int nx, int ny, int nz, int fx, int fy, int fz, double cull, int[] stack, double[] entries,
-            double[] lanes, int top) {
+            double iz, int nx, int ny, int nz, int fx, int fy, int fz, double cull, boolean sorted, int[] stack,
+            double[] entries, double[] lanes, int top) {
         float[] box = tree.boxes;
         int base = 6 * 8 * node;
         DoubleVector vox = DoubleVector.broadcast(D8, ox), voy = DoubleVector.broadcast(D8, oy);
@@ -122,11 +124,15 @@ public final class VectorWalk {
         // The entries of the children entered, +∞ for the others. (Not the mask's bits: on JDK 17
         // VectorMask.toLong is not compiled to one instruction, and boxing the mask cost half the walk.)
         INFINITY8.blend(t0, entered).intoArray(lanes, 0);
-        return push(tree.children, 8 * node, 8, stack, entries, lanes, top);
+        return push(tree.children, 8 * node, 8, sorted, stack, entries, lanes, top);
     }
 
-    /** Pushes the children whose entry in {@code lanes} is finite, then sorts them nearest on top. */
-    private static int push(int[] kids, int first, int width, int[] stack, double[] entries, double[] lanes, int top) {
+    /**
+     * Pushes the children whose entry in {@code lanes} is finite, then, if {@code sorted}, sorts
+     * them nearest on top (the any-hit walk, which stops at any hit, skips the sort).
+     */
+    private static int push(int[] kids, int first, int width, boolean sorted, int[] stack, double[] entries,
+            double[] lanes, int top) {
         int pushed = 0;
         for (int c = 0; c < width; c++) {
             double entry = lanes[c];
@@ -136,7 +142,7 @@ public final class VectorWalk {
                 pushed++;
             }
         }
-        if (pushed > 1) {
+        if (sorted && pushed > 1) {
             WideBvh.sortPushed(stack, entries, top, pushed);
         }
         return top;
