@@ -172,6 +172,11 @@ public final class Mesh extends Primitive {
         return bvh;
     }
 
+    /** Whether this mesh's own hierarchy has been built (for tests). */
+    boolean hierarchyBuilt() {
+        return hierarchy.bvh != null;
+    }
+
     /** A fresh binary SAH tree over the triangles that can be hit (null if none); for the invariant tests. */
     BinaryBvh buildTree() {
         return TriangleBvh.binaryTree(new double[][] {positions}, new int[][] {triangles}, new long[][] {degenerate});

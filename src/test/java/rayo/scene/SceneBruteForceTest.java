@@ -51,6 +51,55 @@ public class SceneBruteForceTest {
         check(randomScene(400, false, 2), 12);
     }
 
+    /**
+     * Meshes placed as they are (identity transform, as every object of an OBJ file) go into
+     * the aggregate's one tree over their triangles; here 150 of them (so leaf entries carry an
+     * 8-bit part), one added twice, one of only degenerate triangles, beside instanced meshes,
+     * spheres and a plane in the other tree. Ties between the copy and its original are
+     * allowed by {@link #check}; everything else must name the same object and triangle.
+     */
+    @Test
+    void meshesPlacedAsTheyAreShareOneTreeAndEqualBruteForce() {
+        SplittableRandom r = new SplittableRandom(7);
+        Mesh ball = TestMeshes.sphere(6, 12, 1);
+        Mesh sheet = TestMeshes.grid(5, (i, j) -> 0.4 * Math.sin(2.0 * i) * Math.cos(3.0 * j / 5));
+        Scene.Builder builder = Scene.builder().add(new Plane(Vector3.UNIT_Z, Transform.translation(new Vector3(0, 0, -21))));
+        Mesh first = null;
+        for (int i = 0; i < 150; i++) {
+            Transform t = Transform.trs(new Vector3(40 * r.nextDouble() - 20, 40 * r.nextDouble() - 20,
+                    40 * r.nextDouble() - 20), EulerAngles.ofDegrees(360 * r.nextDouble(), 0, 0),
+                    new Vector3(0.5 + r.nextDouble(), 0.5 + r.nextDouble(), 0.5 + r.nextDouble()));
+            Mesh asIs = baked(i % 2 == 0 ? ball : sheet, t);
+            first = first == null ? asIs : first;
+            builder.add(asIs);
+            if (i % 10 == 0) {
+                builder.add(ball.withTransform(t.compose(Transform.translation(new Vector3(2, 0, 0)))));
+                builder.add(new Sphere(0.6, t.compose(Transform.translation(new Vector3(0, 2, 0)))));
+            }
+        }
+        builder.add(first); // the same mesh again: ties with itself
+        builder.add(new Mesh(new double[] {0, 0, 0, 1, 1, 1, 2, 2, 2}, new int[] {0, 1, 2}));
+        check(builder.build(), 17); // (AggregateTest checks that these meshes do go in one tree)
+    }
+
+    /** {@code mesh} with {@code t} applied to its vertices: a mesh placed as it is, like an OBJ object. */
+    private static Mesh baked(Mesh mesh, Transform t) {
+        double[] p = new double[3 * mesh.getVertexCount()];
+        for (int v = 0; v < mesh.getVertexCount(); v++) {
+            Vector3 x = t.transformPoint(mesh.getVertex(v));
+            p[3 * v] = x.x();
+            p[3 * v + 1] = x.y();
+            p[3 * v + 2] = x.z();
+        }
+        int[] tri = new int[3 * mesh.getTriangleCount()];
+        for (int i = 0; i < mesh.getTriangleCount(); i++) {
+            for (int c = 0; c < 3; c++) {
+                tri[3 * i + c] = mesh.getTriangleVertex(i, c);
+            }
+        }
+        return new Mesh(p, tri);
+    }
+
     @Test
     void aSceneWithoutPlanesOrWithOnlyPlanesEqualsBruteForce() {
         check(randomScene(60, false, 3), 13);

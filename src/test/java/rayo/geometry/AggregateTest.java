@@ -1,0 +1,82 @@
+package rayo.geometry;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import rayo.geometry.accel.TraversalStack;
+import rayo.geometry.accel.TriangleBvh;
+import rayo.math.Transform;
+import rayo.math.Vector3;
+
+/**
+ * Which primitives go in the aggregate's one tree over triangles (meshes placed as they are)
+ * and which in its tree of objects, and the limits of the one tree's leaf entries. The answers
+ * themselves are checked against brute force in {@code SceneBruteForceTest}.
+ */
+class AggregateTest {
+
+    @Test
+    void meshesPlacedAsTheyAreGoInOneTreeAndInstancesInTheTreeOfObjects() {
+        Mesh a = TestMeshes.sphere(6, 12, 1);
+        Mesh b = TestMeshes.grid(4, (i, j) -> 0);
+        Mesh instance = a.withTransform(Transform.translation(new Vector3(5, 0, 0)));
+        Aggregate aggregate = new Aggregate(List.of(a, new Sphere(1, Transform.translation(new Vector3(0, 5, 0))), b,
+                instance, new Plane(Vector3.UNIT_Z)));
+        String d = aggregate.toString();
+        assertTrue(d.contains("2 meshes in one tree") && d.contains("1 unbounded") && d.contains("nodes over objects"), d);
+        // The one tree reports the object index of each mesh in the list, and its triangle.
+        Ray down = new Ray(new Vector3(0.05, 0.1, 3), new Vector3(0, 0, -1));
+        CollisionData hit = aggregate.intersect(down);
+        assertEquals(0, hit.getObjectIndex());
+        assertEquals(a.checkCollision(down).getTriangleIndex(), hit.getTriangleIndex());
+        assertEquals(a.hitDistance(down), hit.getT());
+        Ray onSheet = new Ray(new Vector3(2.5, 2.5, 3).add(new Vector3(-2.4, -2.4, 0)), new Vector3(0, 0, -1));
+        assertEquals(b.hitDistance(onSheet) < a.hitDistance(onSheet) ? 2 : 0, aggregate.intersect(onSheet).getObjectIndex());
+        CollisionData far = aggregate.intersect(new Ray(new Vector3(5, 0, 3), new Vector3(0, 0, -1)));
+        assertEquals(3, far.getObjectIndex(), "the instance, from the tree of objects");
+    }
+
+    @Test
+    void aMeshesOwnHierarchyIsBuiltOnlyWhenItIsQueriedAlone() {
+        Mesh a = TestMeshes.sphere(6, 12, 1);
+        new Aggregate(List.of(a, TestMeshes.sphere(4, 8, 2))).hitDistance(new Ray(new Vector3(0, 0, 5), new Vector3(0, 0, -1)));
+        assertFalse(a.hierarchyBuilt(), "walked within the aggregate's one tree");
+        a.hitDistance(new Ray(new Vector3(0, 0, 5), new Vector3(0, 0, -1)));
+        assertTrue(a.hierarchyBuilt());
+        assertTrue(a.withTransform(Transform.translation(Vector3.UNIT_X)).hierarchyBuilt(), "instances share it");
+    }
+
+    @Test
+    void theLeafEntriesLimitWhatOneTreeHolds() {
+        // One part: the whole 31 bits; 2048 parts (11 bits): at most 2^20 triangles each.
+        assertTrue(TriangleBvh.fits(1, Mesh.MAX_TRIANGLES, Mesh.MAX_TRIANGLES));
+        assertTrue(TriangleBvh.fits(2048, 1 << 20, 1 << 26));
+        assertFalse(TriangleBvh.fits(2048, (1 << 20) + 1, 1 << 26));
+        assertFalse(TriangleBvh.fits(2049, 1 << 20, 1 << 26), "12 bits of part leave 19");
+        assertTrue(TriangleBvh.fits(2049, 1 << 19, 1 << 26));
+        assertFalse(TriangleBvh.fits(3, 10, Mesh.MAX_TRIANGLES + 1L), "more than one hierarchy holds");
+        assertFalse(TriangleBvh.fits(0, 0, 0));
+        assertThrows(IllegalArgumentException.class, () -> TriangleBvh.build(new double[0][], new int[0][], new long[0][]));
+    }
+
+    @Test
+    void theWinnerRecordNamesThePartAndTheTriangle() {
+        Mesh a = TestMeshes.grid(3, (i, j) -> 0), b = TestMeshes.grid(3, (i, j) -> 1);
+        TriangleBvh tree = TriangleBvh.build(new double[][] {a.positionArray(), b.positionArray()},
+                new int[][] {a.triangleArray(), b.triangleArray()}, new long[][] {a.degenerateFlags(), b.degenerateFlags()});
+        TraversalStack stacks = TraversalStack.get();
+        double t = tree.walk(0.3, 0.4, 5, 0, 0, -1, Double.POSITIVE_INFINITY, false, null, stacks);
+        int part = stacks.hitPart, triangle = stacks.hitTriangle;
+        Object geometry = stacks.hitGeometry;
+        Ray down = new Ray(new Vector3(0.3, 0.4, 5), new Vector3(0, 0, -1));
+        assertEquals(b.hitDistance(down), t);
+        assertEquals(1, part, "the upper sheet, part 1");
+        assertEquals(b.checkCollision(down).getTriangleIndex(), triangle);
+        assertTrue(geometry == b.triangleArray());
+        assertEquals(Double.POSITIVE_INFINITY, tree.walk(0.3, 0.4, 5, 0, 0, 1, Double.POSITIVE_INFINITY, true, null, stacks));
+    }
+}
