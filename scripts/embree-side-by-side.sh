@@ -15,7 +15,8 @@ mkdir -p "$OUT"
 mvn -q -Pjmh package -DskipTests
 SETS="$OUT/rays/lecture.primary.rays $OUT/rays/lecture.random.rays $OUT/rays/lecture.shadow.rays"
 "$RAYBENCH/build/embree_ref" --trace-quality high --json "$OUT/embree-1.json" scenes/lecture/lecture.obj $SETS | tee "$OUT/embree-1.txt"
-java -Xmx8g -cp target/benchmarks.jar rayo.bench.RayBench scenes/lecture/lecture.obj $SETS | tee "$OUT/rayo-jdk17.txt"
+VECTOR="--add-modules jdk.incubator.vector"
+java $VECTOR -Xmx8g -cp target/benchmarks.jar rayo.bench.RayBench scenes/lecture/lecture.obj $SETS | tee "$OUT/rayo-jdk17.txt"
 for s in primary random; do
     python3 "$RAYBENCH/compare_results.py" "$OUT/rays/lecture.$s.embree.result" "$OUT/rays/lecture.$s.rayo.result" \
         --rays "$OUT/rays/lecture.$s.rays" | tee "$OUT/compare-$s.txt"
@@ -23,7 +24,17 @@ done
 python3 "$RAYBENCH/compare_results.py" "$OUT/rays/lecture.shadow.embree.result" "$OUT/rays/lecture.shadow.rayo.result" \
     --occlusion | tee "$OUT/compare-shadow.txt"
 if [ -x "$JDK25" ]; then
-    "$JDK25" -Xmx8g -cp target/benchmarks.jar rayo.bench.RayBench scenes/lecture/lecture.obj $SETS | tee "$OUT/rayo-jdk25.txt"
+    "$JDK25" $VECTOR -Xmx8g -cp target/benchmarks.jar rayo.bench.RayBench scenes/lecture/lecture.obj $SETS | tee "$OUT/rayo-jdk25.txt"
 fi
+# What runs without the flag: the binary tree and scalar box tests (results checked too).
+mkdir -p "$OUT/scalar"
+java -Xmx8g -cp target/benchmarks.jar rayo.bench.RayBench --result-dir "$OUT/scalar" scenes/lecture/lecture.obj $SETS \
+    | tee "$OUT/rayo-jdk17-scalar.txt"
+for s in primary random; do
+    python3 "$RAYBENCH/compare_results.py" "$OUT/rays/lecture.$s.embree.result" "$OUT/scalar/lecture.$s.rayo.result" \
+        --rays "$OUT/rays/lecture.$s.rays" | tee "$OUT/compare-$s-scalar.txt"
+done
+python3 "$RAYBENCH/compare_results.py" "$OUT/rays/lecture.shadow.embree.result" "$OUT/scalar/lecture.shadow.rayo.result" \
+    --occlusion | tee "$OUT/compare-shadow-scalar.txt"
 "$RAYBENCH/build/embree_ref" --trace-quality high --no-results --json "$OUT/embree-2.json" scenes/lecture/lecture.obj $SETS \
     | tee "$OUT/embree-2.txt"

@@ -69,6 +69,7 @@ public final class RayBench {
         System.out.printf(Locale.ROOT, "scene %s: %d objects, %d triangles, loaded and built in %.0f ms (java %s)%n",
                 files.get(0), scene.getObjectCount(), scene.getTriangleCount(), (System.nanoTime() - t0) / 1e6,
                 System.getProperty("java.version"));
+        System.out.println("walk: " + rayo.geometry.Acceleration.describe());
         for (String file : files.subList(1, files.size())) {
             Path path = Path.of(file);
             Ray[] rays = readRays(path);
