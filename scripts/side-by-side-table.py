@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""The Markdown table of one scripts/embree-side-by-side.sh run: rayo's one-thread rates and
+their ratios to Embree's, from the output folder it wrote.
+
+    python3 scripts/side-by-side-table.py OUT
+
+Ratios are to Embree's first run, the second run's in brackets. Rows: camera and incoherent
+rays (intersect against rtcIntersect1, hitDistance), shadow segments (intersects against
+rtcOccluded1). Columns: JDK 17 and 25 with the vector walk, JDK 17 with the scalar walk.
+"""
+import re
+import sys
+from pathlib import Path
+
+SETS = {"primary": "camera", "random": "incoherent", "shadow": "shadow"}
+
+
+def embree(path):
+    """{(set, 'intersect1'|'occluded1'): (1T, 2T)} and the HIGH build's one-thread time."""
+    rates, current, build = {}, None, None
+    for line in Path(path).read_text().splitlines():
+        m = re.match(r"rays lecture\.(\w+)\.rays", line)
+        if m:
+            current = m.group(1)
+        m = re.search(r"\[high bvh\] (\w+)\s*: 1T\s+([\d.]+) Mrays/s \| 2T\s+([\d.]+)", line)
+        if m:
+            rates[(current, m.group(1))] = (float(m.group(2)), float(m.group(3)))
+        m = re.match(r"build high\s*: 1 thread\s+([\d.]+) ms", line)
+        if m:
+            build = float(m.group(1))
+    return rates, build
+
+
+def rayo(path):
+    """{(set, query): (1T, 2T ÷ 1T)}."""
+    rates, current = {}, None
+    for line in Path(path).read_text().splitlines():
+        m = re.match(r"rays lecture\.(\w+)\.rays", line)
+        if m:
+            current = m.group(1)
+        m = re.match(r"\s+(\w+)\s+1T\s+([\d.]+) Mrays/s.*\|\s*\d+T\s+([\d.]+) Mrays/s \(([\d.]+)x\)", line)
+        if m:
+            rates[(current, m.group(1))] = (float(m.group(2)), float(m.group(4)))
+    return rates
+
+
+def main(out):
+    out = Path(out)
+    e1, b1 = embree(out / "embree-1.txt")
+    e2, b2 = embree(out / "embree-2.txt")
+    runs = [("JDK 17, vector", out / "rayo-jdk17.txt"), ("JDK 25, vector", out / "rayo-jdk25.txt"),
+            ("JDK 17, scalar", out / "rayo-jdk17-scalar.txt")]
+    runs = [(name, rayo(p)) for name, p in runs if p.exists()]
+    head = "| Set and query | Embree 1T, run 1 (run 2) |"
+    rule = "|---|---:|"
+    for name, _ in runs:
+        head += f" rayo {name} | ÷ Embree | 2T ÷ 1T |"
+        rule += "---:|---:|---:|"
+    print(head)
+    print(rule)
+    rows = [("primary", "intersect", "intersect1"), ("primary", "hitDistance", "intersect1"),
+            ("random", "intersect", "intersect1"), ("random", "hitDistance", "intersect1"),
+            ("shadow", "intersects", "occluded1"), ("shadow", "intersect", "intersect1")]
+    for s, query, ref in rows:
+        a, b = e1[(s, ref)][0], e2[(s, ref)][0]
+        line = f"| {SETS[s]}, `{query}` vs `rtc{ref[0].upper()}{ref[1:]}` | {a:.2f} M ({b:.2f} M) |"
+        for _, r in runs:
+            one, scale = r[(s, query)]
+            line += f" {one:.2f} M | {one / a:.2f} ({one / b:.2f}) | {scale:.2f}× |"
+        print(line)
+    print()
+    print(f"Embree HIGH build, one thread: {b1:.0f} ms and {b2:.0f} ms.")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])
