@@ -350,7 +350,7 @@
     <!--
       The Javadoc check of CI (.ci/run): mvn -B -Pdoclint compile javadoc:javadoc runs javadoc
       with -Xdoclint:all over the module's exported packages (what javadoc documents of a module)
-      and fails on any warning as on an error, so a public member added without its @param,
+      and .ci/run fails on any warning in its log (but the incubator module's) as on an error, so a public member added without its @param,
       @return or @throws, or a broken {@link}, fails the build. Nothing is excluded. The compile
       is needed: the plugin finds the module descriptor among the compiled classes. Without -q,
       so that the log shows the warnings (Maven's -q hides them and prints only that there were some).
@@ -364,7 +364,12 @@
             <artifactId>maven-javadoc-plugin</artifactId>
             <configuration>
               <doclint>all</doclint>
-              <failOnWarnings>true</failOnWarnings>
+              <!--
+                Warnings are counted by .ci/run from the log: javadoc always warns "using incubating
+                module(s): jdk.incubator.vector" for the optional Vector API module the descriptor
+                reads (no option of JDK 17's javadoc silences it), and that one warning is expected.
+              -->
+              <failOnWarnings>false</failOnWarnings>
               <failOnError>true</failOnError>
               <additionalOptions>
                 <!-- Report every warning, not javadoc's default first 100. -->

@@ -27,7 +27,7 @@ module rayo {
     requires static com.fasterxml.jackson.databind;
     requires static info.picocli;
     requires static me.tongfei.progressbar;
-    // The 4-wide walk's box tests (rayo.geometry.accel.VectorWalk), used only when the JVM is
+    // The wide walk's box tests (rayo.geometry.accel.VectorWalk), used only when the JVM is
     // started with --add-modules jdk.incubator.vector; without it the scalar walk runs.
     requires static jdk.incubator.vector;
 

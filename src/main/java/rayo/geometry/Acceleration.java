@@ -5,10 +5,12 @@ import rayo.geometry.accel.VectorSupport;
 /**
  * Which walk the bounding volume hierarchies of this run use, decided once at start-up:
  * <ul>
- * <li><b>4-wide BVH, Vector API box tests</b>, when the JVM was started with
+ * <li><b>wide BVH, Vector API box tests</b>, when the JVM was started with
  *     {@code --add-modules jdk.incubator.vector} (Java 17 or later, class path or module
- *     path) on a CPU with 256-bit vectors (AVX2): each node holds four child boxes as float
- *     arrays side by side, and one visit tests all four as one vector operation;</li>
+ *     path) on a CPU with 256-bit vectors: each node holds its children's boxes as float
+ *     arrays side by side, 8 children with 512-bit vectors (AVX-512), 4 with 256-bit ones
+ *     (AVX2; {@code -Drayo.vector.width=4} or {@code 8} chooses), and one visit tests them
+ *     all as one vector operation;</li>
  * <li><b>binary BVH, scalar slab tests</b> otherwise: nothing but {@code java.base}.</li>
  * </ul>
  * Both walks give the same answers, bit for bit (the same boxes, the same slab arithmetic
@@ -23,7 +25,7 @@ public final class Acceleration {
     /**
      * Whether this run's walks use the Vector API.
      *
-     * @return true when meshes and aggregates build 4-wide trees walked with vector box tests
+     * @return true when meshes and aggregates build wide trees (4 or 8 children) walked with vector box tests
      */
     public static boolean usesVectorApi() {
         return VectorSupport.ENABLED;

@@ -157,7 +157,7 @@ public final class Mesh extends Primitive {
         volatile TriangleBvh bvh;
     }
 
-    /** The hierarchy over the triangles that can be hit (the scalar or the 4-wide one, {@link Acceleration}). */
+    /** The hierarchy over the triangles that can be hit (the scalar or the wide one, {@link Acceleration}). */
     TriangleBvh hierarchy() {
         TriangleBvh bvh = hierarchy.bvh;
         if (bvh == null) {

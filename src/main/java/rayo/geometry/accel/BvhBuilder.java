@@ -4,7 +4,7 @@ package rayo.geometry.accel;
  * Builds a {@link BinaryBvh} over primitives given by their boxes, with the surface area
  * heuristic evaluated on bins (Wald, "On fast Construction of SAH-based Bounding Volume
  * Hierarchies", 2007; pbrt-v4 §7.3.2). The scalar walks read the binary tree; the vector
- * walks read it collapsed 4-wide ({@link WideBvh#collapse}).
+ * walks read it collapsed 4 or 8 wide ({@link WideBvh#collapse}).
  *
  * <p>At a node of {@code n} primitives with box area {@code A}, the centroids are binned
  * into {@value #BINS} equal slabs along the axis where their extent is largest. For each of

@@ -10,7 +10,7 @@ import java.util.Arrays;
  * {@code triangles[part]} (three vertex indices per triangle), shared, never copied.
  *
  * <p>The tree is the binary SAH tree of {@link BvhBuilder} walked with scalar slab tests, or,
- * when {@link VectorSupport#ENABLED}, the same tree collapsed 4-wide ({@link WideBvh}) and
+ * when {@link VectorSupport#ENABLED}, the same tree collapsed 4 or 8 wide ({@link WideBvh}) and
  * walked with {@link VectorWalk}'s vector box tests: one kind per run, never both. Leaves are
  * tested with the watertight kernel ({@link Watertight}), the ray's sheared frame set up once
  * per walk. Both walks give the same {@code t} for every ray.
@@ -150,7 +150,7 @@ public final class TriangleBvh {
         return binary;
     }
 
-    /** The 4-wide tree, when the walks use the Vector API (else null). */
+    /** The wide tree (4 or 8 children), when the walks use the Vector API (else null). */
     public WideBvh wide() {
         return wide;
     }
@@ -263,8 +263,8 @@ public final class TriangleBvh {
     }
 
     /**
-     * The 4-wide walk: each visit tests a node's four child boxes as one vector operation
-     * ({@link VectorWalk#visit}), which pushes the children entered nearest on top; popping
+     * The wide walk: each visit tests a node's child boxes (4 or 8) as one vector operation
+     * ({@link VectorWalk#visit4}, {@link VectorWalk#visit8}), which pushes the children entered nearest on top; popping
      * takes the nearest pending child the ray still reaches before the best hit, walks into it
      * if it is a node and tests its triangles if it is a leaf.
      */

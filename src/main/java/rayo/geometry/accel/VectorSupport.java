@@ -1,7 +1,7 @@
 package rayo.geometry.accel;
 
 /**
- * The start-up check that picks the walk: the 4-wide tree with Vector API box tests
+ * The start-up check that picks the walk: the wide tree (4 or 8 children) with Vector API box tests
  * ({@link VectorWalk}) when the JVM has the incubator module {@code jdk.incubator.vector} in
  * its boot layer (started with {@code --add-modules jdk.incubator.vector}) and the machine
  * runs four-double vectors natively; otherwise the binary tree with scalar slab tests, which
@@ -16,7 +16,7 @@ public final class VectorSupport {
     /** The incubator module the vector walk needs. */
     public static final String MODULE = "jdk.incubator.vector";
 
-    /** Whether the walks of this run use the 4-wide tree and {@link VectorWalk}. */
+    /** Whether the walks of this run use the wide tree and {@link VectorWalk}. */
     public static final boolean ENABLED = decide();
 
     /**

@@ -7,13 +7,14 @@ import jdk.incubator.vector.VectorOperators;
 import jdk.incubator.vector.VectorSpecies;
 
 /**
- * One visit of a {@link WideBvh} node with its four box tests as one Vector API operation
- * ({@code jdk.incubator.vector}, four doubles: AVX2 or wider). The only class of rayo that
+ * One visit of a {@link WideBvh} node with its box tests as one Vector API operation
+ * ({@code jdk.incubator.vector}): four doubles (256 bits, AVX2) for a 4-wide node, eight
+ * (512 bits, AVX-512) for an 8-wide one. The only class of rayo that
  * names the incubator module: it is loaded only when {@link VectorSupport#ENABLED} says the
  * module is there, so without {@code --add-modules jdk.incubator.vector} nothing of it runs
  * and the scalar binary walk is used instead.
  *
- * <p>For the four children {@code c} at once, with the ray {@code o + t·d}, {@code i = 1/d} and
+ * <p>For all the children {@code c} at once, with the ray {@code o + t·d}, {@code i = 1/d} and
  * the near and far faces picked by the direction's signs ({@link WideBvh#nearX} and the rest):
  * <pre>
  * t₀[c] = max over axes of (near_a[c] − o_a)·i_a,   t₁[c] = min over axes of (far_a[c] − o_a)·i_a
