@@ -339,7 +339,7 @@ public final class Aggregate {
                 int meta = links[2 * node + 1];
                 if (meta < 0) {
                     // Both children's boxes: go on into the nearer, keep the farther for later. (The same
-                    // descent as Mesh.traverse, kept inline in both walks: each is one hot loop.)
+                    // descent as TriangleBvh.walkBinary, kept inline in both walks: each is one hot loop.)
                     int first = node + 1, second = links[2 * node];
                     double t1 = BinaryBvh.entry(box, first, ox, oy, oz, ix, iy, iz, negative, best);
                     double t2 = BinaryBvh.entry(box, second, ox, oy, oz, ix, iy, iz, negative, best);

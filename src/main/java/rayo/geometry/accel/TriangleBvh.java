@@ -232,6 +232,7 @@ public final class TriangleBvh {
                     continue;
                 }
             } else {
+                // (The same leaf loop as walkWide's: each walk keeps its loop inline, for the JIT.)
                 for (int k = links[2 * node], end = k + meta; k < end; k++) {
                     int e = order[k];
                     int[] tri = tris[e >>> sh];

@@ -37,6 +37,9 @@ public final class VectorWalk {
     private VectorWalk() {
     }
 
+    // visit4 and visit8 are one algorithm on two species: the Vector API compiles to vector
+    // instructions only where the species is a constant, so each width has its own method.
+
     /**
      * Whether this machine runs four-double vectors natively (the preferred species holds at
      * least 256 bits): otherwise the Vector API would emulate them, slower than the scalar walk.
