@@ -26,8 +26,8 @@ import rayo.scene.SceneObject;
  * flat arrays the OBJ reader produces (copied out of the loaded meshes in {@code @Setup}).
  *
  * <ul>
- * <li>{@code objects}: the scene as it is, 1278 meshes, each with its own BVH, and the
- *     top-level BVH over them (the two levels {@link Scene} builds);</li>
+ * <li>{@code objects}: the scene as it is, 1278 meshes placed as they are, over whose
+ *     triangles {@link Scene} builds one tree (the meshes build none of their own);</li>
  * <li>{@code single}: all the triangles as one mesh, one BVH of 465k leaves' worth — the
  *     harder build, the one the target names.</li>
  * </ul>
