@@ -317,7 +317,7 @@ public final class Aggregate {
             }
         }
         if (meshes != null) {
-            double t = meshes.walk(ox, oy, oz, dx, dy, dz, best, anyHit, cost, stacks);
+            double t = meshes.walk(ox, oy, oz, dx, dy, dz, ix, iy, iz, best, anyHit, cost, stacks);
             if (t != Double.POSITIVE_INFINITY) {
                 if (anyHit) {
                     return t;

@@ -165,7 +165,7 @@ public final class Mesh extends Primitive {
                 bvh = hierarchy.bvh;
                 if (bvh == null) {
                     bvh = TriangleBvh.build(new double[][] {positions}, new int[][] {triangles}, new long[][] {degenerate});
-                    hierarchy.bvh = bvh;
+                    hierarchy.bvh = bvh; // (after the build: another thread sees it whole, or null)
                 }
             }
         }
@@ -237,7 +237,7 @@ public final class Mesh extends Primitive {
     }
 
     /**
-     * The triangle hierarchy this mesh walks, a {@link BinaryBvh} or a {@link WideBvh} (null
+     * The triangle hierarchy this mesh walks, a {@link BinaryBvh} or a {@code WideBvh} (null
      * when every triangle is degenerate); for tests in this package.
      */
     Object tree() {
@@ -377,7 +377,8 @@ public final class Mesh extends Primitive {
      */
     private double traverse(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance,
             boolean anyHit, int[] cost) {
-        return hierarchy().walk(ox, oy, oz, dx, dy, dz, maxDistance, anyHit, cost, TraversalStack.get());
+        return hierarchy().walk(ox, oy, oz, dx, dy, dz, 1 / dx, 1 / dy, 1 / dz, maxDistance, anyHit, cost,
+                TraversalStack.get());
     }
 
     /**

@@ -69,7 +69,7 @@ class AggregateTest {
         TriangleBvh tree = TriangleBvh.build(new double[][] {a.positionArray(), b.positionArray()},
                 new int[][] {a.triangleArray(), b.triangleArray()}, new long[][] {a.degenerateFlags(), b.degenerateFlags()});
         TraversalStack stacks = TraversalStack.get();
-        double t = tree.walk(0.3, 0.4, 5, 0, 0, -1, Double.POSITIVE_INFINITY, false, null, stacks);
+        double t = tree.walk(0.3, 0.4, 5, 0, 0, -1, 1 / 0.0, 1 / 0.0, -1, Double.POSITIVE_INFINITY, false, null, stacks);
         int part = stacks.hitPart, triangle = stacks.hitTriangle;
         Object geometry = stacks.hitGeometry;
         Ray down = new Ray(new Vector3(0.3, 0.4, 5), new Vector3(0, 0, -1));
@@ -77,6 +77,6 @@ class AggregateTest {
         assertEquals(1, part, "the upper sheet, part 1");
         assertEquals(b.checkCollision(down).getTriangleIndex(), triangle);
         assertTrue(geometry == b.triangleArray());
-        assertEquals(Double.POSITIVE_INFINITY, tree.walk(0.3, 0.4, 5, 0, 0, 1, Double.POSITIVE_INFINITY, true, null, stacks));
+        assertEquals(Double.POSITIVE_INFINITY, tree.walk(0.3, 0.4, 5, 0, 0, 1, 1 / 0.0, 1 / 0.0, 1, Double.POSITIVE_INFINITY, true, null, stacks));
     }
 }

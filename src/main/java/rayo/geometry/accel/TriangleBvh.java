@@ -145,36 +145,17 @@ public final class TriangleBvh {
         return wide != null ? wide : binary;
     }
 
-    /** The binary tree, when the walks are scalar (else null). */
-    public BinaryBvh binary() {
-        return binary;
-    }
-
-    /** The wide tree (4 or 8 children), when the walks use the Vector API (else null). */
-    public WideBvh wide() {
-        return wide;
-    }
-
-    /** The part of leaf entry {@code entry}. */
-    public int partOf(int entry) {
-        return entry >>> shift;
-    }
-
-    /** The triangle (within its part) of leaf entry {@code entry}. */
-    public int triangleOf(int entry) {
-        return entry & mask;
-    }
-
     /**
-     * The nearest hit {@code t ≤ maxDistance} of the ray {@code o + t·d}, or {@code +∞};
+     * The nearest hit {@code t ≤ maxDistance} of the ray {@code o + t·d} ({@code i = 1/d}, which
+     * the caller has at hand), or {@code +∞};
      * with {@code anyHit}, the first hit found. A closest hit is left in {@code stacks}'
      * winner record. When {@code cost} is not null, {@code cost[0]} counts the boxes and
      * triangles tested.
      */
-    public double walk(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance,
-            boolean anyHit, int[] cost, TraversalStack stacks) {
-        return wide != null ? walkWide(ox, oy, oz, dx, dy, dz, maxDistance, anyHit, cost, stacks)
-                : binary != null ? walkBinary(ox, oy, oz, dx, dy, dz, maxDistance, anyHit, cost, stacks)
+    public double walk(double ox, double oy, double oz, double dx, double dy, double dz, double ix, double iy,
+            double iz, double maxDistance, boolean anyHit, int[] cost, TraversalStack stacks) {
+        return wide != null ? walkWide(ox, oy, oz, dx, dy, dz, ix, iy, iz, maxDistance, anyHit, cost, stacks)
+                : binary != null ? walkBinary(ox, oy, oz, dx, dy, dz, ix, iy, iz, maxDistance, anyHit, cost, stacks)
                 : Double.POSITIVE_INFINITY;
     }
 
@@ -183,9 +164,8 @@ public final class TriangleBvh {
      * nearer entered first and the farther kept with its entry distance; a kept node is dropped
      * if the nearest hit so far comes before its box.
      */
-    private double walkBinary(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance,
-            boolean anyHit, int[] cost, TraversalStack stacks) {
-        double ix = 1 / dx, iy = 1 / dy, iz = 1 / dz;
+    private double walkBinary(double ox, double oy, double oz, double dx, double dy, double dz, double ix, double iy,
+            double iz, double maxDistance, boolean anyHit, int[] cost, TraversalStack stacks) {
         int kz = Watertight.axisZ(dx, dy, dz), kx = kz == 2 ? 0 : kz + 1, ky = kx == 2 ? 0 : kx + 1;
         double sz = 1 / Watertight.axis(kz, dx, dy, dz);
         double sx = -Watertight.axis(kx, dx, dy, dz) * sz, sy = -Watertight.axis(ky, dx, dy, dz) * sz;
@@ -269,9 +249,8 @@ public final class TriangleBvh {
      * takes the nearest pending child the ray still reaches before the best hit, walks into it
      * if it is a node and tests its triangles if it is a leaf.
      */
-    private double walkWide(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance,
-            boolean anyHit, int[] cost, TraversalStack stacks) {
-        double ix = 1 / dx, iy = 1 / dy, iz = 1 / dz;
+    private double walkWide(double ox, double oy, double oz, double dx, double dy, double dz, double ix, double iy,
+            double iz, double maxDistance, boolean anyHit, int[] cost, TraversalStack stacks) {
         int kz = Watertight.axisZ(dx, dy, dz), kx = kz == 2 ? 0 : kz + 1, ky = kx == 2 ? 0 : kx + 1;
         double sz = 1 / Watertight.axis(kz, dx, dy, dz);
         double sx = -Watertight.axis(kx, dx, dy, dz) * sz, sy = -Watertight.axis(ky, dx, dy, dz) * sz;
