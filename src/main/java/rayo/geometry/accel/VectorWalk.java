@@ -21,8 +21,9 @@ import jdk.incubator.vector.VectorSpecies;
  * child c is entered when t₀[c] ≤ t₁[c]·(1 + 2γ₃), t₀[c] ≤ cull and t₁[c] ≥ 0
  * </pre>
  * the same test as {@link BinaryBvh#entry} on the same float boxes (widened to doubles, so
- * exactly the same arithmetic). A NaN from {@code 0·∞} (a ray in a face plane of a box)
- * makes that child a miss; the boxes are strictly wider than what they hold, so no hit is
+ * exactly the same arithmetic, and the same plain comparisons for the maximum and minimum).
+ * A NaN from {@code 0·∞} (a ray in a face plane of a box) is resolved as there: a miss on x,
+ * no constraint on y and z; the boxes are strictly wider than what they hold, so no hit is
  * lost.
  */
 public final class VectorWalk {
@@ -74,12 +75,10 @@ public final class VectorWalk {
         DoubleVector voz = DoubleVector.broadcast(D4, oz);
         DoubleVector vix = DoubleVector.broadcast(D4, ix), viy = DoubleVector.broadcast(D4, iy);
         DoubleVector viz = DoubleVector.broadcast(D4, iz);
-        DoubleVector t0 = load4(box, base + nx).sub(vox).mul(vix)
-                .max(load4(box, base + ny).sub(voy).mul(viy))
-                .max(load4(box, base + nz).sub(voz).mul(viz));
-        DoubleVector t1 = load4(box, base + fx).sub(vox).mul(vix)
-                .min(load4(box, base + fy).sub(voy).mul(viy))
-                .min(load4(box, base + fz).sub(voz).mul(viz));
+        DoubleVector t0 = larger(larger(load4(box, base + nx).sub(vox).mul(vix),
+                load4(box, base + ny).sub(voy).mul(viy)), load4(box, base + nz).sub(voz).mul(viz));
+        DoubleVector t1 = smaller(smaller(load4(box, base + fx).sub(vox).mul(vix),
+                load4(box, base + fy).sub(voy).mul(viy)), load4(box, base + fz).sub(voz).mul(viz));
         VectorMask<Double> entered = t0.compare(VectorOperators.LE, t1.mul(WideBvh.EXIT_SCALE))
                 .and(t0.compare(VectorOperators.LE, cull))
                 .and(t1.compare(VectorOperators.GE, 0));
@@ -113,12 +112,10 @@ public final class VectorWalk {
         DoubleVector voz = DoubleVector.broadcast(D8, oz);
         DoubleVector vix = DoubleVector.broadcast(D8, ix), viy = DoubleVector.broadcast(D8, iy);
         DoubleVector viz = DoubleVector.broadcast(D8, iz);
-        DoubleVector t0 = load8(box, base + nx).sub(vox).mul(vix)
-                .max(load8(box, base + ny).sub(voy).mul(viy))
-                .max(load8(box, base + nz).sub(voz).mul(viz));
-        DoubleVector t1 = load8(box, base + fx).sub(vox).mul(vix)
-                .min(load8(box, base + fy).sub(voy).mul(viy))
-                .min(load8(box, base + fz).sub(voz).mul(viz));
+        DoubleVector t0 = larger(larger(load8(box, base + nx).sub(vox).mul(vix),
+                load8(box, base + ny).sub(voy).mul(viy)), load8(box, base + nz).sub(voz).mul(viz));
+        DoubleVector t1 = smaller(smaller(load8(box, base + fx).sub(vox).mul(vix),
+                load8(box, base + fy).sub(voy).mul(viy)), load8(box, base + fz).sub(voz).mul(viz));
         VectorMask<Double> entered = t0.compare(VectorOperators.LE, t1.mul(WideBvh.EXIT_SCALE))
                 .and(t0.compare(VectorOperators.LE, cull))
                 .and(t1.compare(VectorOperators.GE, 0));
@@ -150,6 +147,20 @@ public final class VectorWalk {
             WideBvh.sortPushed(stack, entries, top, pushed);
         }
         return top;
+    }
+
+    /**
+     * {@code b} where {@code a < b}, else {@code a}: {@link BinaryBvh#entry}'s plain comparison
+     * lane by lane. Not {@code max}, which must order NaN and −0 as {@code Math.max} does and
+     * costs several instructions per lane group on x86 (measured: 3–8 % of the walk).
+     */
+    private static DoubleVector larger(DoubleVector a, DoubleVector b) {
+        return a.blend(b, a.compare(VectorOperators.LT, b));
+    }
+
+    /** {@code b} where {@code a > b}, else {@code a}: the comparison {@link BinaryBvh#entry} makes. */
+    private static DoubleVector smaller(DoubleVector a, DoubleVector b) {
+        return a.blend(b, a.compare(VectorOperators.GT, b));
     }
 
     /** Four floats of a node's boxes, widened to doubles (exactly). */

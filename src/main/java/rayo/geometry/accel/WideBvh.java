@@ -35,8 +35,8 @@ package rayo.geometry.accel;
  * {@link #nearX}, {@link #nearY}, {@link #nearZ} pick it once per ray. {@code (1 + 2γ₃)} is
  * pbrt's allowance for the rounding of the exit distance, so a ray that touches a box never
  * misses it; the cull slack is {@link BinaryBvh#CULL_SCALE}'s. A NaN ({@code 0·∞} for a ray in
- * a face plane) drops that axis's constraint; the boxes are strictly wider than what they
- * hold, so that loses no hit.
+ * a face plane) is a miss on x and no constraint on y and z, as in {@link BinaryBvh#entry};
+ * the boxes are strictly wider than what they hold, so that loses no hit.
  */
 public final class WideBvh {
 
