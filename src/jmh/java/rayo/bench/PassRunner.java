@@ -1,0 +1,64 @@
+package rayo.bench;
+
+import java.lang.management.ManagementFactory;
+import java.lang.management.ThreadMXBean;
+import java.nio.file.Path;
+import rayo.geometry.CollisionData;
+import rayo.geometry.Ray;
+import rayo.scene.Scene;
+
+/**
+ * One build's side of {@link BuildComparison}: a scene and its ray sets, loaded by that
+ * build's own class loader, and single timed passes over a set. Public only for reflection.
+ */
+public final class PassRunner {
+
+    private final Scene scene;
+    private final Ray[][] sets;
+
+    /**
+     * Loads {@code obj} and the raybench ray files, and runs one query of each kind, so that
+     * the walk's classes are initialised while the caller's system properties are set.
+     *
+     * @throws java.io.IOException if a file cannot be read
+     */
+    public PassRunner(String obj, String[] rayFiles) throws java.io.IOException {
+        scene = Scene.load(Path.of(obj));
+        sets = new Ray[rayFiles.length][];
+        for (int i = 0; i < rayFiles.length; i++) {
+            sets[i] = RayBench.readRays(Path.of(rayFiles[i]));
+        }
+        Ray first = sets[0][0];
+        if (scene.intersect(first).isHit() != scene.intersects(first)) {
+            throw new IllegalStateException("closest and any hit disagree on the first ray");
+        }
+    }
+
+    /** The number of rays of set {@code set}. */
+    public int size(int set) {
+        return sets[set].length;
+    }
+
+    /**
+     * This thread's CPU nanoseconds for one pass over set {@code set} with {@code query}
+     * ({@code "hitDistance"}, {@code "intersects"} or {@code "intersect"}).
+     */
+    public long pass(int set, String query) {
+        ThreadMXBean bean = ManagementFactory.getThreadMXBean();
+        long start = bean.getCurrentThreadCpuTime();
+        long sum = 0;
+        for (Ray ray : sets[set]) {
+            switch (query) {
+                case "intersect" -> {
+                    CollisionData hit = scene.intersect(ray);
+                    sum += hit.isHit() ? hit.getTriangleIndex() : -1;
+                }
+                case "hitDistance" -> sum += Double.doubleToRawLongBits(scene.hitDistance(ray));
+                case "intersects" -> sum += scene.intersects(ray) ? 1 : 0;
+                default -> throw new IllegalArgumentException("no query " + query);
+            }
+        }
+        long elapsed = bean.getCurrentThreadCpuTime() - start;
+        return sum == Long.MIN_VALUE ? -elapsed : elapsed; // (the sum is used, so no pass is dead code)
+    }
+}
