@@ -24,7 +24,9 @@ package rayo.geometry.accel;
  * Embree build wide trees the same way): the children of a wide node start as the two
  * children of a binary node; while there are fewer than {@code w}, the inner child of largest
  * surface area is replaced by its own two children. Child slots keep the binary tree's
- * left-to-right order.
+ * left-to-right order. The inner children of a node get consecutive nodes (then each is
+ * filled in turn, depth first), so the siblings a ray enters lie side by side in memory:
+ * 1.04–1.05× on incoherent and shadow rays, measured in one JVM (docs/benchmarks.md).
  *
  * <p><b>The box test</b> of child {@code c} for the ray {@code o + t·d}, {@code i = 1/d}:
  * <pre>
@@ -83,7 +85,7 @@ public final class WideBvh {
             int root = c.newNode();
             c.setChild(root, 0, 0);
         } else {
-            c.wide(0, 0);
+            c.fill(c.newNode(), 0, 0);
         }
         int n = c.count;
         return new WideBvh(width, java.util.Arrays.copyOf(c.boxes, 6 * width * n),
@@ -163,7 +165,7 @@ public final class WideBvh {
         }
     }
 
-    /** Builds the wide nodes from the binary tree, depth first. */
+    /** Builds the wide nodes from the binary tree: a node's inner children side by side, then each in turn. */
     private static final class Collapser {
         final BinaryBvh bin;
         final int w;
@@ -202,12 +204,16 @@ public final class WideBvh {
                 boxes[b + k * w] = nb[s + k];
             }
             int meta = bin.links[2 * binaryNode + 1];
-            // An inner child's index is set once its own wide node exists (see wide).
+            // An inner child's index is set once its own wide node exists (see fill).
             children[w * node + slot] = meta >= 0 ? leafCode(bin.links[2 * binaryNode], meta) : EMPTY;
         }
 
-        /** Makes the wide node for binary inner node {@code binaryNode}; returns its index. */
-        int wide(int binaryNode, int level) {
+        /**
+         * Fills wide node {@code node} (already allocated) for binary inner node
+         * {@code binaryNode}: its slots, then a node for each inner child, all side by side,
+         * then each of those in turn.
+         */
+        void fill(int node, int binaryNode, int level) {
             depth = Math.max(depth, level);
             int[] slots = new int[w];
             int n = 2;
@@ -234,17 +240,20 @@ public final class WideBvh {
                 slots[pick + 1] = bin.links[2 * opened];
                 n++;
             }
-            int node = newNode();
             for (int i = 0; i < n; i++) {
                 setChild(node, i, slots[i]);
             }
             for (int i = 0; i < n; i++) {
                 if (bin.links[2 * slots[i] + 1] < 0) {
-                    int child = wide(slots[i], level + 1);
+                    int child = newNode(); // (first: it may replace the children array)
                     children[w * node + i] = child;
                 }
             }
-            return node;
+            for (int i = 0; i < n; i++) {
+                if (bin.links[2 * slots[i] + 1] < 0) {
+                    fill(children[w * node + i], slots[i], level + 1);
+                }
+            }
         }
 
         double area(int binaryNode) {
