@@ -23,9 +23,15 @@ import java.util.Locale;
  * After {@code |}: system properties set while that build loads (the walk reads its flags
  * then), and {@code query=} to time {@code intersect}, {@code hitDistance} or
  * {@code intersects} instead of the default ({@code intersects} on sets named "shadow",
- * {@code hitDistance} on the others). {@code scripts/compare-builds.sh} builds the jars.
- * Used for the stop-10 technique measurements in docs/benchmarks.md: the ratios vary by
- * ±3–10 % between rounds where separate JVMs minutes apart varied by ±20 %.
+ * {@code hitDistance} on the others), or {@code twice}: that default query with each ray
+ * cast twice in a row ({@code hitDistanceTwice}, {@code intersectsTwice}: the second cast runs from the cache, so the difference to
+ * one cast is what a ray costs without waiting on memory). {@code scripts/compare-builds.sh}
+ * builds the jars.
+ *
+ * <p>Used for the stop-10 technique measurements in docs/benchmarks.md: the median ratio of
+ * a build against itself came out within ±5 %, where separate JVMs minutes apart varied by
+ * ±20 %. Compare builds that walk the same tree width: the builds share the JDK's Vector API
+ * classes, and one that runs a 4-wide walk beside 8-wide ones slowed itself 1.1–3×.</p>
  */
 public final class BuildComparison {
 
@@ -74,7 +80,8 @@ public final class BuildComparison {
             String name = new File(rays[s]).getName();
             String[] q = new String[n];
             for (int b = 0; b < n; b++) {
-                q[b] = query[b] != null ? query[b] : name.contains("shadow") ? "intersects" : "hitDistance";
+                String plain = name.contains("shadow") ? "intersects" : "hitDistance";
+                q[b] = query[b] == null ? plain : query[b].equals("twice") ? plain + "Twice" : query[b];
             }
             for (int warm = 0; warm < 3; warm++) {
                 for (int b = 0; b < n; b++) {

@@ -41,7 +41,8 @@ public final class PassRunner {
 
     /**
      * This thread's CPU nanoseconds for one pass over set {@code set} with {@code query}
-     * ({@code "hitDistance"}, {@code "intersects"} or {@code "intersect"}).
+     * ({@code "hitDistance"}, {@code "intersects"} or {@code "intersect"}; or
+     * {@code "hitDistanceTwice"}, {@code "intersectsTwice"}: each ray cast twice in a row).
      */
     public long pass(int set, String query) {
         ThreadMXBean bean = ManagementFactory.getThreadMXBean();
@@ -55,6 +56,11 @@ public final class PassRunner {
                 }
                 case "hitDistance" -> sum += Double.doubleToRawLongBits(scene.hitDistance(ray));
                 case "intersects" -> sum += scene.intersects(ray) ? 1 : 0;
+                // Each ray cast twice in a row: the second cast finds its nodes and triangles in the
+                // cache, so (twice − once) is a ray's cost without waiting on memory.
+                case "hitDistanceTwice" -> sum += Double.doubleToRawLongBits(scene.hitDistance(ray))
+                        + Double.doubleToRawLongBits(scene.hitDistance(ray));
+                case "intersectsTwice" -> sum += (scene.intersects(ray) ? 1 : 0) + (scene.intersects(ray) ? 1 : 0);
                 default -> throw new IllegalArgumentException("no query " + query);
             }
         }
