@@ -110,7 +110,7 @@ class MeshBvhTest {
     /** Checks a wide node and below; returns the depth below it in nodes (1 for a node of leaves). */
     private static int checkWideNode(Mesh mesh, WideBvh wide, int node, int[] seen, int[] nodesSeen) {
         nodesSeen[node]++;
-        int w = wide.width, depth = 0, used = 0;
+        int w = wide.width, depth = 0, used = 0, previousInner = -1;
         boolean emptySeen = false;
         for (int c = 0; c < w; c++) {
             int child = wide.children[w * node + c];
@@ -125,6 +125,9 @@ class MeshBvhTest {
             used++;
             if (child >= 0) {
                 assertTrue(child > node, "children after their parent");
+                assertTrue(previousInner < 0 || child == previousInner + 1,
+                        "node " + node + "'s inner children are side by side: " + child + " after " + previousInner);
+                previousInner = child;
                 depth = Math.max(depth, checkWideNode(mesh, wide, child, seen, nodesSeen));
                 continue;
             }
