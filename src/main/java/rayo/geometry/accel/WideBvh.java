@@ -142,8 +142,7 @@ public final class WideBvh {
 
     /** The far face of the axis whose near face is at offset {@code near}: the other of its min and max. */
     public int far(int near) {
-        int axisMin = near % (3 * width);
-        return near < 3 * width ? axisMin + 3 * width : axisMin;
+        return near < 3 * width ? near + 3 * width : near - 3 * width; // (no remainder: 1.3 % of an incoherent walk's samples)
     }
 
     /**
