@@ -15,13 +15,20 @@ from pathlib import Path
 SETS = {"primary": "camera", "random": "incoherent", "shadow": "shadow"}
 
 
-def embree(path):
-    """{(set, 'intersect1'|'occluded1'): (1T, 2T)} and the HIGH build's one-thread time."""
-    rates, current, build = {}, None, None
+def lines_by_set(path):
+    """Each line of an output file with the ray set ("primary", …) whose section it is in."""
+    current = None
     for line in Path(path).read_text().splitlines():
         m = re.match(r"rays lecture\.(\w+)\.rays", line)
         if m:
             current = m.group(1)
+        yield current, line
+
+
+def embree(path):
+    """{(set, 'intersect1'|'occluded1'): (1T, 2T)} and the HIGH build's one-thread time."""
+    rates, build = {}, None
+    for current, line in lines_by_set(path):
         m = re.search(r"\[high bvh\] (\w+)\s*: 1T\s+([\d.]+) Mrays/s \| 2T\s+([\d.]+)", line)
         if m:
             rates[(current, m.group(1))] = (float(m.group(2)), float(m.group(3)))
@@ -33,11 +40,8 @@ def embree(path):
 
 def rayo(path):
     """{(set, query): (1T, 2T ÷ 1T)}."""
-    rates, current = {}, None
-    for line in Path(path).read_text().splitlines():
-        m = re.match(r"rays lecture\.(\w+)\.rays", line)
-        if m:
-            current = m.group(1)
+    rates = {}
+    for current, line in lines_by_set(path):
         m = re.match(r"\s+(\w+)\s+1T\s+([\d.]+) Mrays/s.*\|\s*\d+T\s+([\d.]+) Mrays/s \(([\d.]+)x\)", line)
         if m:
             rates[(current, m.group(1))] = (float(m.group(2)), float(m.group(4)))

@@ -152,7 +152,7 @@ public final class VectorWalk {
     /**
      * {@code b} where {@code a < b}, else {@code a}: {@link BinaryBvh#entry}'s plain comparison
      * lane by lane. Not {@code max}, which must order NaN and −0 as {@code Math.max} does and
-     * costs several instructions per lane group on x86 (measured: 3–8 % of the walk).
+     * costs several instructions per vector on x86 (the walk is 1.03–1.08× faster without it).
      */
     private static DoubleVector larger(DoubleVector a, DoubleVector b) {
         return a.blend(b, a.compare(VectorOperators.LT, b));

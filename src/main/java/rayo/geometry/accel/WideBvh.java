@@ -26,7 +26,7 @@ package rayo.geometry.accel;
  * surface area is replaced by its own two children. Child slots keep the binary tree's
  * left-to-right order. The inner children of a node get consecutive nodes (then each is
  * filled in turn, depth first), so the siblings a ray enters lie side by side in memory:
- * 1.04–1.05× on incoherent and shadow rays, measured in one JVM (docs/benchmarks.md).
+ * 1.04–1.07× on incoherent and shadow rays, measured in one JVM (docs/benchmarks.md).
  *
  * <p><b>The box test</b> of child {@code c} for the ray {@code o + t·d}, {@code i = 1/d}:
  * <pre>
