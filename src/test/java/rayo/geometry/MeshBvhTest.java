@@ -218,7 +218,7 @@ class MeshBvhTest {
         for (int k = 0; k < RAYS; k++) {
             Ray ray = rays.apply(random);
             double expected = Double.POSITIVE_INFINITY;
-            int expectedTriangle = -1, ties = 0;
+            int expectedTriangle = -1;
             for (int i = 0; i < triangles.length; i++) {
                 if (triangles[i] == null) {
                     continue;
@@ -227,9 +227,6 @@ class MeshBvhTest {
                 if (t < expected) {
                     expected = t;
                     expectedTriangle = i;
-                    ties = 0;
-                } else if (t == expected && t != Double.POSITIVE_INFINITY) {
-                    ties++;
                 }
             }
             double t = mesh.hitDistance(ray);
@@ -242,13 +239,12 @@ class MeshBvhTest {
             assertEquals(expected, hit.getT(), "checkCollision agrees with hitDistance");
             if (hit.isHit()) {
                 hits++;
-                if (ties == 0) {
-                    assertEquals(expectedTriangle, hit.getTriangleIndex(), () -> "triangle index, " + ray);
-                    // The barycentrics come from the walk's record: they must be the winner's own.
-                    CollisionData alone = triangles[expectedTriangle].checkCollision(ray);
-                    assertEquals(alone.getB1(), hit.getB1(), () -> "b1 from the walk's record, " + ray);
-                    assertEquals(alone.getB2(), hit.getB2(), () -> "b2 from the walk's record, " + ray);
-                }
+                // Of triangles tied at t, the walks name the least index (the first the loop found).
+                assertEquals(expectedTriangle, hit.getTriangleIndex(), () -> "triangle index, " + ray);
+                // The barycentrics come from the walk's record: they must be the winner's own.
+                CollisionData alone = triangles[expectedTriangle].checkCollision(ray);
+                assertEquals(alone.getB1(), hit.getB1(), () -> "b1 from the walk's record, " + ray);
+                assertEquals(alone.getB2(), hit.getB2(), () -> "b2 from the walk's record, " + ray);
             }
         }
         assertTrue(hits > RAYS / 20, "the ray set must hit often enough to test something: " + hits);

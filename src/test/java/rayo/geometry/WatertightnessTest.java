@@ -96,6 +96,58 @@ class WatertightnessTest {
         }
     }
 
+    /**
+     * A ray through a shared edge or vertex hits every triangle there at the same {@code t}:
+     * the walks name the least of their indices whatever order they meet them in, so the
+     * binary walk (default run) and the wide walks (vector run) name the same triangle, and
+     * so do {@code Mesh}, {@code Scene} and the batch query.
+     */
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("closedMeshes")
+    void aTieOfTrianglesNamesTheLeastIndex(Closed closed) {
+        int ties = 0;
+        for (Transform placement : new Transform[] {Transform.identity(), TRS}) {
+            Mesh mesh = closed.mesh().withTransform(placement);
+            Scene scene = Scene.builder().add(mesh).build();
+            Triangle[] triangles = new Triangle[mesh.getTriangleCount()];
+            for (int i = 0; i < triangles.length; i++) {
+                triangles[i] = new Triangle(corner(mesh, i, 0), corner(mesh, i, 1), corner(mesh, i, 2), placement);
+            }
+            List<Ray> all = rays(closed, placement, 11);
+            // Every ray on the two small meshes; a seeded sample of the knot's (brute force is slow).
+            int step = Math.max(1, all.size() / 1500);
+            RayBatch batch = new RayBatch(all.size() / step + 1);
+            List<Integer> expected = new ArrayList<>();
+            for (int k = 0; k < all.size(); k += step) {
+                Ray ray = all.get(k);
+                double best = Double.POSITIVE_INFINITY;
+                int least = -1, atBest = 0;
+                for (int i = 0; i < triangles.length; i++) {
+                    double t = triangles[i].hitDistance(ray);
+                    if (t < best) {
+                        best = t;
+                        least = i;
+                        atBest = 1;
+                    } else if (t == best && t != Double.POSITIVE_INFINITY) {
+                        atBest++;
+                    }
+                }
+                ties += atBest > 1 ? 1 : 0;
+                String what = closed.name() + (placement == TRS ? " under a TRS" : "") + ", ray " + k;
+                assertEquals(least, mesh.checkCollision(ray).getTriangleIndex(), "Mesh, " + what);
+                assertEquals(least, scene.intersect(ray).getTriangleIndex(), "Scene, " + what);
+                expected.add(least);
+                batch.add(ray);
+            }
+            scene.intersect(batch);
+            for (int i = 0; i < batch.size(); i++) {
+                assertEquals((int) expected.get(i), batch.getTriangleIndex(i), "the batch query, ray " + i);
+            }
+        }
+        // (Fewer under the TRS, whose rounding parts the tied t's more often.)
+        assertTrue(ties >= 20, "rays through edges and vertices must tie often enough to test something: " + ties);
+    }
+
     @Test
     void mollerTrumboreLetsTheSameRaysThrough() {
         Closed sphere = icosphere();

@@ -20,6 +20,9 @@ import java.util.Arrays;
  * triangle and one lookup: {@code shift = 31 − ⌈log₂ parts⌉}, and every part has at most
  * {@code 2^shift} triangles ({@link #fits}).
  *
+ * <p>Of hits at equal {@code t}, the walks keep the least leaf entry (the first part, then
+ * the least triangle index), so the triangle named does not depend on the tree's shape.
+ *
  * <p>A closest hit is left in this thread's winner record ({@link TraversalStack#hitPart},
  * {@link TraversalStack#hitTriangle}, its {@code t} and barycentrics). Immutable once built;
  * the walks allocate nothing.
@@ -220,7 +223,7 @@ public final class TriangleBvh {
                     tested++;
                     double t = Watertight.intersect(pos[e >>> sh], 3 * tri[i], 3 * tri[i + 1], 3 * tri[i + 2], kx, ky,
                             kz, okx, oky, okz, sx, sy, sz, best, null);
-                    if (t != Double.POSITIVE_INFINITY) {
+                    if (t != Double.POSITIVE_INFINITY && wins(t, e, best, bestEntry)) {
                         best = t;
                         bestEntry = e;
                         if (anyHit) {
@@ -297,7 +300,7 @@ public final class TriangleBvh {
                     tested++;
                     double t = Watertight.intersect(pos[e >>> sh], 3 * tri[i], 3 * tri[i + 1], 3 * tri[i + 2], kx, ky,
                             kz, okx, oky, okz, sx, sy, sz, best, null);
-                    if (t != Double.POSITIVE_INFINITY) {
+                    if (t != Double.POSITIVE_INFINITY && wins(t, e, best, bestEntry)) {
                         best = t;
                         bestEntry = e;
                         if (anyHit) {
@@ -309,6 +312,18 @@ public final class TriangleBvh {
             break;
         }
         return finish(best, bestEntry, anyHit, tested, cost, stacks, kx, ky, kz, okx, oky, okz, sx, sy, sz);
+    }
+
+    /**
+     * Whether a hit at {@code t ≤ best} (the kernel admits {@code t = best}) of leaf entry
+     * {@code entry} ({@code part << shift | triangle}) replaces the best so far: when nearer,
+     * or at the same {@code t} when its entry is less. Among hits at equal {@code t} (a ray
+     * through an edge or a vertex that triangles share) the winner is then the least entry,
+     * whatever order the walk met them in: the binary walk and the 4- and 8-wide walks,
+     * which meet them in different orders, name the same triangle.
+     */
+    private static boolean wins(double t, int entry, double best, int bestEntry) {
+        return t < best || bestEntry < 0 || entry < bestEntry;
     }
 
     /**
