@@ -25,7 +25,9 @@ import java.util.Locale;
  * {@code intersects} instead of the default ({@code intersects} on sets named "shadow",
  * {@code hitDistance} on the others), or {@code twice}: that default query with each ray
  * cast twice in a row ({@code hitDistanceTwice}, {@code intersectsTwice}: the second cast runs from the cache, so the difference to
- * one cast is what a ray costs without waiting on memory). {@code scripts/compare-builds.sh}
+ * one cast is what a ray costs without waiting on memory), or {@code batch}: that query through
+ * a {@link rayo.geometry.RayBatch} of {@value PassRunner#BATCH} rays ({@code hitDistanceBatch}
+ * runs {@code Scene.intersect(batch)}, {@code intersectsBatch} {@code Scene.intersects(batch)}). {@code scripts/compare-builds.sh}
  * builds the jars.
  *
  * <p>Used for the stop-10 technique measurements in docs/benchmarks.md: the median ratio of
@@ -81,7 +83,9 @@ public final class BuildComparison {
             String[] q = new String[n];
             for (int b = 0; b < n; b++) {
                 String plain = name.contains("shadow") ? "intersects" : "hitDistance";
-                q[b] = query[b] == null ? plain : query[b].equals("twice") ? plain + "Twice" : query[b];
+                q[b] = query[b] == null ? plain
+                        : query[b].equals("twice") || query[b].equals("batch") ? plain + query[b].substring(0, 1)
+                                .toUpperCase() + query[b].substring(1) : query[b];
             }
             for (int warm = 0; warm < 3; warm++) {
                 for (int b = 0; b < n; b++) {

@@ -5,6 +5,7 @@ import java.lang.management.ThreadMXBean;
 import java.nio.file.Path;
 import rayo.geometry.CollisionData;
 import rayo.geometry.Ray;
+import rayo.geometry.RayBatch;
 import rayo.scene.Scene;
 
 /**
@@ -13,8 +14,12 @@ import rayo.scene.Scene;
  */
 public final class PassRunner {
 
+    /** The rays per batch of the batch queries: a 16 × 16 tile's worth. */
+    public static final int BATCH = 256;
+
     private final Scene scene;
     private final Ray[][] sets;
+    private final RayBatch batch = new RayBatch(BATCH);
 
     /**
      * Loads {@code obj} and the raybench ray files, and runs one query of each kind, so that
@@ -42,12 +47,34 @@ public final class PassRunner {
     /**
      * This thread's CPU nanoseconds for one pass over set {@code set} with {@code query}
      * ({@code "hitDistance"}, {@code "intersects"} or {@code "intersect"}; or
-     * {@code "hitDistanceTwice"}, {@code "intersectsTwice"}: each ray cast twice in a row).
+     * {@code "hitDistanceTwice"}, {@code "intersectsTwice"}: each ray cast twice in a row; or
+     * {@code "hitDistanceBatch"}, {@code "intersectsBatch"}: the rays {@value #BATCH} at a time
+     * through {@code Scene.intersect(RayBatch)} and {@code Scene.intersects(RayBatch)}).
      */
     public long pass(int set, String query) {
         ThreadMXBean bean = ManagementFactory.getThreadMXBean();
         long start = bean.getCurrentThreadCpuTime();
         long sum = 0;
+        if (query.endsWith("Batch")) {
+            boolean anyHit = query.equals("intersectsBatch");
+            Ray[] rays = sets[set];
+            for (int first = 0; first < rays.length; first += BATCH) {
+                batch.clear();
+                for (int i = first, end = Math.min(rays.length, first + BATCH); i < end; i++) {
+                    batch.add(rays[i]);
+                }
+                if (anyHit) {
+                    scene.intersects(batch);
+                } else {
+                    scene.intersect(batch);
+                }
+                for (int i = 0; i < batch.size(); i++) {
+                    sum += batch.isHit(i) ? batch.getTriangleIndex(i) : -1;
+                }
+            }
+            long elapsed = bean.getCurrentThreadCpuTime() - start;
+            return sum == Long.MIN_VALUE ? -elapsed : elapsed;
+        }
         for (Ray ray : sets[set]) {
             switch (query) {
                 case "intersect" -> {
