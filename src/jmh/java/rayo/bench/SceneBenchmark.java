@@ -14,6 +14,7 @@ import org.openjdk.jmh.annotations.State;
 import org.openjdk.jmh.annotations.Warmup;
 import rayo.geometry.CollisionData;
 import rayo.geometry.Ray;
+import rayo.geometry.RayBatch;
 import rayo.scene.Scene;
 
 /**
@@ -78,6 +79,36 @@ public class SceneBenchmark {
             CollisionData hit = scene.intersect(ray);
             if (hit.isHit()) {
                 sum += hit.getT() + hit.getNormal().z() + hit.getObjectIndex();
+            }
+        }
+        return sum;
+    }
+
+    /** One thread's reusable batch (a state per thread, so {@code -t 2} gives each thread its own). */
+    @State(Scope.Thread)
+    public static class Batch {
+        final RayBatch rays = new RayBatch(256);
+    }
+
+    /**
+     * The camera rays through the batch query, 256 at a time (a 16 × 16 tile's worth, in row
+     * order): rays in one octant are walked in packets ({@code RayPacket}) on the vector walk.
+     */
+    @Benchmark
+    @OperationsPerInvocation(LectureFixture.RAYS)
+    public double closestHit_cameraBatch(Batch batch) {
+        RayBatch rays = batch.rays;
+        double sum = 0;
+        for (int first = 0; first < camera.length; first += rays.capacity()) {
+            rays.clear();
+            for (int i = first, end = Math.min(camera.length, first + rays.capacity()); i < end; i++) {
+                rays.add(camera[i]);
+            }
+            scene.intersect(rays);
+            for (int i = 0; i < rays.size(); i++) {
+                if (rays.isHit(i)) {
+                    sum += rays.getT(i);
+                }
             }
         }
         return sum;
