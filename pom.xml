@@ -222,8 +222,8 @@
           <!--
             The walks have two paths (rayo.geometry.Acceleration): the default execution runs the
             scalar binary walk, this one runs every test that reaches a BVH again with the Vector
-            API module, so the 4-wide walk meets the same brute-force, watertightness and Embree
-            checks.
+            API module, so the vector walk meets the same brute-force, watertightness and Embree
+            checks: 8-wide where the machine has 512-bit vectors (AVX-512), 4-wide with AVX2.
           -->
           <execution>
             <id>vector-walk</id>
@@ -241,6 +241,30 @@
               </includes>
               <systemPropertyVariables>
                 <rayo.expectVector>true</rayo.expectVector>
+              </systemPropertyVariables>
+            </configuration>
+          </execution>
+          <!--
+            The other wide walk: the 4-wide tree (an AVX2 laptop's), asked for with
+            -Drayo.vector.width=4, through the geometry and scene tests, so that both widths are
+            checked on any machine that runs the build.
+          -->
+          <execution>
+            <id>vector-walk-4</id>
+            <goals>
+              <goal>test</goal>
+            </goals>
+            <configuration>
+              <argLine>--add-modules jdk.incubator.vector</argLine>
+              <reportsDirectory>${project.build.directory}/surefire-reports-vector-4</reportsDirectory>
+              <includes>
+                <include>rayo/geometry/**/*Test.java</include>
+                <include>rayo/scene/**/*Test.java</include>
+              </includes>
+              <systemPropertyVariables>
+                <rayo.expectVector>true</rayo.expectVector>
+                <rayo.vector.width>4</rayo.vector.width>
+                <rayo.expectWidth>4</rayo.expectWidth>
               </systemPropertyVariables>
             </configuration>
           </execution>

@@ -11,8 +11,9 @@ import rayo.geometry.accel.BinaryBvh;
  * The start-up check runs the walk the build asked for: surefire's default execution has no
  * {@code jdk.incubator.vector} (the scalar binary walk), its {@code vector-walk} execution
  * adds the module ({@code rayo.expectVector=true}), so every test of that execution goes
- * through the 4-wide vector walk. Without this test a broken check would silently run the
- * scalar walk twice.
+ * through the vector walk (as wide as the machine's vectors), and {@code vector-walk-4} asks
+ * for the 4-wide one ({@code rayo.expectWidth=4}). Without this test a broken check would
+ * silently run the same walk twice.
  */
 class AccelerationTest {
 
@@ -25,6 +26,10 @@ class AccelerationTest {
                     && !"false".equals(System.getProperty("rayo.vector")));
         }
         assertEquals(Boolean.parseBoolean(expected), Acceleration.usesVectorApi(), Acceleration.describe());
+        String width = System.getProperty("rayo.expectWidth");
+        if (width != null) {
+            assertEquals(Integer.parseInt(width), rayo.geometry.accel.VectorSupport.WIDTH, Acceleration.describe());
+        }
     }
 
     @Test
