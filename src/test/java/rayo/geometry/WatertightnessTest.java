@@ -113,13 +113,21 @@ class WatertightnessTest {
             for (int i = 0; i < triangles.length; i++) {
                 triangles[i] = new Triangle(corner(mesh, i, 0), corner(mesh, i, 1), corner(mesh, i, 2), placement);
             }
-            List<Ray> all = rays(closed, placement, 11);
-            // Every ray on the two small meshes; a seeded sample of the knot's (brute force is slow).
-            int step = Math.max(1, all.size() / 1500);
-            RayBatch batch = new RayBatch(all.size() / step + 1);
+            // The rays at vertices and edge midpoints, where triangles tie (rays() lists the
+            // vertices, then per edge its midpoint and RANDOM_PER_EDGE random points): all of
+            // them on the two small meshes, an even sample of the knot's (brute force is slow).
+            List<Ray> all = rays(closed, placement, 11), tieRays = new ArrayList<>();
+            int vertices = mesh.getVertexCount();
+            for (int k = 0; k < all.size(); k++) {
+                if (k < vertices || (k - vertices) % (1 + RANDOM_PER_EDGE) == 0) {
+                    tieRays.add(all.get(k));
+                }
+            }
+            int step = Math.max(1, tieRays.size() / 1500);
+            RayBatch batch = new RayBatch(tieRays.size() / step + 1);
             List<Integer> expected = new ArrayList<>();
-            for (int k = 0; k < all.size(); k += step) {
-                Ray ray = all.get(k);
+            for (int k = 0; k < tieRays.size(); k += step) {
+                Ray ray = tieRays.get(k);
                 double best = Double.POSITIVE_INFINITY;
                 int least = -1, atBest = 0;
                 for (int i = 0; i < triangles.length; i++) {
