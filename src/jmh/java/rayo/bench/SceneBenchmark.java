@@ -92,7 +92,8 @@ public class SceneBenchmark {
 
     /**
      * The camera rays through the batch query, 256 at a time (a 16 × 16 tile's worth, in row
-     * order): rays in one octant are walked in packets ({@code RayPacket}) on the vector walk.
+     * order), against {@link #closestHit_camera}: inside, each ray walks alone (the packet walks
+     * measured in stop 11 did not pay, docs/benchmarks.md).
      */
     @Benchmark
     @OperationsPerInvocation(LectureFixture.RAYS)
