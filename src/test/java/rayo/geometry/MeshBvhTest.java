@@ -5,6 +5,8 @@ import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assertions.fail;
 
+import java.util.ArrayList;
+import java.util.List;
 import java.util.SplittableRandom;
 import java.util.function.Function;
 import java.util.stream.Stream;
@@ -99,6 +101,77 @@ class MeshBvhTest {
                 assertEquals(3 * width, Math.abs(wide.far(near) - near), "near and far of one axis are 3w apart");
             }
         }
+    }
+
+    /**
+     * The optimal collapse is no worse in its own cost model than the greedy one it replaced
+     * (open the inner child of largest area until the node is full), computed here from the
+     * trees alone: {@code c_node} per node's box area, {@code c_tri} per triangle of a leaf's.
+     */
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("meshes")
+    void theCollapseCostsNoMoreThanTheGreedyOne(String name, Mesh mesh) {
+        BinaryBvh binary = mesh.buildTree();
+        if (binary.links[1] >= 0) {
+            return; // a single leaf: nothing to collapse
+        }
+        for (int width : new int[] {4, 8}) {
+            WideBvh wide = WideBvh.collapse(binary, width);
+            double optimal = wideCost(wide, 0, area(binary.bounds, 0));
+            double greedy = greedyCost(binary, 0, width);
+            assertTrue(optimal <= greedy * (1 + 1e-12), name + ", " + width + " wide: " + optimal + " > greedy " + greedy);
+        }
+    }
+
+    /** The model cost of wide node {@code node}, whose box has area {@code area}, and all below it. */
+    private static double wideCost(WideBvh wide, int node, double area) {
+        int w = wide.width;
+        double cost = WideBvh.NODE_COST * area;
+        for (int c = 0; c < w; c++) {
+            int child = wide.children[w * node + c];
+            if (child == WideBvh.EMPTY) {
+                continue;
+            }
+            int b = 6 * w * node + c;
+            double dx = (double) wide.boxes[b + 3 * w] - wide.boxes[b], dy = (double) wide.boxes[b + 4 * w] - wide.boxes[b + w];
+            double dz = (double) wide.boxes[b + 5 * w] - wide.boxes[b + 2 * w];
+            double a = dx * dy + dy * dz + dz * dx;
+            cost += child >= 0 ? wideCost(wide, child, a) : WideBvh.TRIANGLE_COST * a * WideBvh.leafCount(child);
+        }
+        return cost;
+    }
+
+    /** The model cost of the greedy collapse of binary inner node {@code node}. */
+    private static double greedyCost(BinaryBvh bvh, int node, int width) {
+        List<Integer> slots = new ArrayList<>(List.of(node + 1, bvh.links[2 * node]));
+        while (slots.size() < width) {
+            int pick = -1;
+            for (int i = 0; i < slots.size(); i++) {
+                if (bvh.links[2 * slots.get(i) + 1] < 0
+                        && (pick < 0 || area(bvh.bounds, slots.get(i)) > area(bvh.bounds, slots.get(pick)))) {
+                    pick = i;
+                }
+            }
+            if (pick < 0) {
+                break;
+            }
+            int opened = slots.remove(pick);
+            slots.add(pick, bvh.links[2 * opened]);
+            slots.add(pick, opened + 1);
+        }
+        double cost = WideBvh.NODE_COST * area(bvh.bounds, node);
+        for (int s : slots) {
+            int meta = bvh.links[2 * s + 1];
+            cost += meta >= 0 ? WideBvh.TRIANGLE_COST * area(bvh.bounds, s) * meta : greedyCost(bvh, s, width);
+        }
+        return cost;
+    }
+
+    private static double area(float[] bounds, int node) {
+        int s = 6 * node;
+        double dx = (double) bounds[s + 3] - bounds[s], dy = (double) bounds[s + 4] - bounds[s + 1];
+        double dz = (double) bounds[s + 5] - bounds[s + 2];
+        return dx * dy + dy * dz + dz * dx;
     }
 
     @Test

@@ -20,13 +20,26 @@ package rayo.geometry.accel;
  * {@code 28w} bytes per node. {@code order[first .. first+count−1]} are the primitive ids of
  * a leaf. The root is node 0; a tree of a single leaf is a root with that leaf in slot 0.
  *
- * <p><b>Collapsing</b> (Wald, Benthin and Boulos, "Getting rid of packets", 2008; pbrt-v4 and
- * Embree build wide trees the same way): the children of a wide node start as the two
- * children of a binary node; while there are fewer than {@code w}, the inner child of largest
- * surface area is replaced by its own two children. Child slots keep the binary tree's
- * left-to-right order. The inner children of a node get consecutive nodes (then each is
- * filled in turn, depth first), so the siblings a ray enters lie side by side in memory:
- * 1.04–1.07× on incoherent and shadow rays, measured in one JVM (docs/benchmarks.md).
+ * <p><b>Collapsing</b>: the optimal collapse of Ylitie, Karras and Laine ("Efficient
+ * Incoherent Ray Traversal on GPUs Through Compressed Wide BVHs", HPG 2017). Each subtree of
+ * the binary tree becomes, in the slots of its wide parent, a leaf, a wide node of its own,
+ * or opened into several slots shared by its two children, whichever is cheapest in the
+ * surface-area model, computed bottom up for every subtree and every number of slots
+ * {@code 1..w} (binary node {@code n}, box area {@code A(n)}, {@code t(n)} triangles below it):
+ * <pre>
+ * C(n, 1) = min(A(n)·c_tri·t(n) if t(n) ≤ MAX_LEAF,  A(n)·c_node + S(n, w))
+ * C(n, i) = min(C(n, i − 1), S(n, i))                     for i ≥ 2
+ * S(n, j) = min over 0 &lt; k &lt; j of C(left, k) + C(right, j − k)
+ * </pre>
+ * with {@code c_node = 1} per node visit and {@code c_tri = 0.3} per triangle (a visit costs
+ * about three triangle tests here, mostly in waiting for the node's lines). On the lecture
+ * scene this fills 6.6 of 8 slots (the greedy collapse it replaces, opening the child of
+ * largest area, left 4.1, and 41 % of the nodes with two children), needs 24,507 nodes
+ * instead of 45,921, and walks 1.02–1.05 / 1.10–1.13 / 1.16–1.17× as fast on camera,
+ * incoherent and shadow rays, measured in one JVM (docs/benchmarks.md, stop 11). Child slots
+ * keep the binary tree's left-to-right order. The inner children of a node get consecutive
+ * nodes (then each is filled in turn, depth first), so the siblings a ray enters lie side by
+ * side in memory: 1.04–1.07× on incoherent and shadow rays (stop 10).
  *
  * <p><b>The box test</b> of child {@code c} for the ray {@code o + t·d}, {@code i = 1/d}:
  * <pre>
@@ -48,6 +61,13 @@ public final class WideBvh {
     public static final int EMPTY = -1;
     /** The most primitives a tree can hold: leaf starts are stored in 27 bits. */
     public static final int MAX_PRIMITIVES = (1 << 27) - 1;
+    /** The collapse's cost of a node visit, {@code c_node} (see the class comment). */
+    public static final double NODE_COST = 1;
+    /**
+     * The collapse's cost of a triangle test, {@code c_tri}: 0.3 measured against 0.12, 0.2,
+     * 0.5 and 1 in one JVM, the best or within 2 % of it on all three of raybench's sets.
+     */
+    public static final double TRIANGLE_COST = 0.3;
     /** The exit-distance widening of the box test, {@code 1 + 2γ₃}. */
     public static final double EXIT_SCALE = BinaryBvh.EXIT_SCALE;
     /** The slack of the comparison of a box entry with the best hit so far. */
@@ -81,6 +101,7 @@ public final class WideBvh {
         // A wide node absorbs at least one binary inner node; a tree of one leaf still gets a root.
         int capacity = Math.max(1, binaryNodes / 2 + 1);
         Collapser c = new Collapser(binary, width, capacity);
+        c.plan();
         if (binary.links[1] >= 0) { // the root is a leaf
             int root = c.newNode();
             c.setChild(root, 0, 0);
@@ -164,7 +185,7 @@ public final class WideBvh {
         }
     }
 
-    /** Builds the wide nodes from the binary tree: a node's inner children side by side, then each in turn. */
+    /** Builds the wide nodes from the binary tree by the optimal collapse: a node's inner children side by side, then each in turn. */
     private static final class Collapser {
         final BinaryBvh bin;
         final int w;
@@ -207,49 +228,112 @@ public final class WideBvh {
             children[w * node + slot] = meta >= 0 ? leafCode(bin.links[2 * binaryNode], meta) : EMPTY;
         }
 
+
+        /** Per binary node: its cheapest cost with 1..w slots of its parent ({@code w + 1} per node, slot 0 unused). */
+        double[] cost;
+        /** Per binary node and slot count i: for i = 1, 0 (a leaf) or 1 (a node of its own); for i ≥ 2, the slots of its first child, or 0 (as with i − 1). */
+        byte[] split;
+        /** Per binary node: the triangles below it and where they start in the leaf order. */
+        int[] below, start;
+
+        /**
+         * The optimal collapse's costs (Ylitie, Karras and Laine 2017), children before
+         * parents (the binary tree is in depth-first order): a subtree takes one slot of its
+         * parent as a leaf ({@code A·c_tri·n}, at most {@link BvhBuilder#MAX_LEAF} triangles)
+         * or as a node of its own ({@code A·c_node} plus its children's best over {@code w}
+         * slots), or is opened into {@code i ≥ 2} slots, shared between its two children.
+         */
+        void plan() {
+            int n = bin.nodeCount(), stride = w + 1;
+            cost = new double[n * stride];
+            split = new byte[n * stride];
+            below = new int[n];
+            start = new int[n];
+            double[] spread = new double[stride];
+            byte[] at = new byte[stride];
+            for (int node = n - 1; node >= 0; node--) {
+                int meta = bin.links[2 * node + 1], base = node * stride;
+                double a = area(node);
+                if (meta >= 0) {
+                    below[node] = meta;
+                    start[node] = bin.links[2 * node];
+                    java.util.Arrays.fill(cost, base + 1, base + stride, a * TRIANGLE_COST * meta);
+                    continue;
+                }
+                int left = node + 1, right = bin.links[2 * node], lb = left * stride, rb = right * stride;
+                below[node] = below[left] + below[right];
+                start[node] = start[left];
+                for (int j = 2; j <= w; j++) {
+                    double best = Double.POSITIVE_INFINITY;
+                    for (int k = 1; k < j; k++) {
+                        double c = cost[lb + k] + cost[rb + j - k];
+                        if (c < best) {
+                            best = c;
+                            at[j] = (byte) k;
+                        }
+                    }
+                    spread[j] = best;
+                }
+                double leaf = below[node] <= BvhBuilder.MAX_LEAF ? a * TRIANGLE_COST * below[node]
+                        : Double.POSITIVE_INFINITY;
+                double inner = spread[w] + a * NODE_COST;
+                cost[base + 1] = Math.min(leaf, inner);
+                split[base + 1] = (byte) (leaf <= inner ? 0 : 1);
+                for (int i = 2; i <= w; i++) {
+                    if (spread[i] < cost[base + i - 1]) {
+                        cost[base + i] = spread[i];
+                        split[base + i] = at[i];
+                    } else {
+                        cost[base + i] = cost[base + i - 1];
+                    }
+                }
+            }
+        }
+
+        /** Appends to {@code slots} the subtrees that binary node {@code node} becomes in {@code j} slots. */
+        int gather(int node, int j, int[] slots, int n) {
+            int base = node * (w + 1);
+            while (j > 1 && split[base + j] == 0) {
+                j--;
+            }
+            if (j == 1) {
+                slots[n] = node;
+                return n + 1;
+            }
+            int k = split[base + j];
+            n = gather(node + 1, k, slots, n);
+            return gather(bin.links[2 * node], j - k, slots, n);
+        }
+
+        /** Whether binary node {@code node}, as one slot, is a leaf (else a wide node of its own). */
+        boolean asLeaf(int node) {
+            return split[node * (w + 1) + 1] == 0;
+        }
+
         /**
          * Fills wide node {@code node} (already allocated) for binary inner node
-         * {@code binaryNode}: its slots, then a node for each inner child, all side by side,
-         * then each of those in turn.
+         * {@code binaryNode}: its slots by the plan, then a node for each inner child, all side
+         * by side, then each of those in turn.
          */
         void fill(int node, int binaryNode, int level) {
             depth = Math.max(depth, level);
             int[] slots = new int[w];
-            int n = 2;
-            slots[0] = binaryNode + 1;
-            slots[1] = bin.links[2 * binaryNode];
-            while (n < w) {
-                int pick = -1;
-                double largest = -1;
-                for (int i = 0; i < n; i++) {
-                    if (bin.links[2 * slots[i] + 1] < 0) {
-                        double area = area(slots[i]);
-                        if (area > largest) {
-                            largest = area;
-                            pick = i;
-                        }
-                    }
+            int n = gather(binaryNode, w, slots, 0);
+            for (int i = 0; i < n; i++) {
+                int s = slots[i], b = 6 * w * node + i, nb = 6 * s;
+                for (int k = 0; k < 6; k++) {
+                    boxes[b + k * w] = bin.bounds[nb + k];
                 }
-                if (pick < 0) {
-                    break;
-                }
-                int opened = slots[pick];
-                System.arraycopy(slots, pick + 1, slots, pick + 2, n - pick - 1);
-                slots[pick] = opened + 1;
-                slots[pick + 1] = bin.links[2 * opened];
-                n++;
+                children[w * node + i] = asLeaf(s) ? leafCode(start[s], below[s]) : EMPTY;
             }
             for (int i = 0; i < n; i++) {
-                setChild(node, i, slots[i]);
-            }
-            for (int i = 0; i < n; i++) {
-                if (bin.links[2 * slots[i] + 1] < 0) {
+                if (!asLeaf(slots[i])) {
                     int child = newNode(); // (first: it may replace the children array)
                     children[w * node + i] = child;
                 }
             }
             for (int i = 0; i < n; i++) {
-                if (bin.links[2 * slots[i] + 1] < 0) {
+                if (!asLeaf(slots[i])) {
                     fill(children[w * node + i], slots[i], level + 1);
                 }
             }
