@@ -228,7 +228,6 @@ public final class WideBvh {
             children[w * node + slot] = meta >= 0 ? leafCode(bin.links[2 * binaryNode], meta) : EMPTY;
         }
 
-
         /** Per binary node: its cheapest cost with 1..w slots of its parent ({@code w + 1} per node, slot 0 unused). */
         double[] cost;
         /** Per binary node and slot count i: for i = 1, 0 (a leaf) or 1 (a node of its own); for i ≥ 2, the slots of its first child, or 0 (as with i − 1). */
