@@ -193,6 +193,12 @@ public final class WideBvh {
         int[] children;
         int count;
         int depth;
+        /** Per binary node: its cheapest cost with 1..w slots of its parent ({@code w + 1} per node, slot 0 unused). */
+        double[] cost;
+        /** Per binary node and slot count i: for i = 1, 0 (a leaf) or 1 (a node of its own); for i ≥ 2, the slots of its first child, or 0 (as with i − 1). */
+        byte[] split;
+        /** Per binary node: the triangles below it and where they start in the leaf order. */
+        int[] below, start;
 
         Collapser(BinaryBvh bin, int width, int capacity) {
             this.bin = bin;
@@ -216,24 +222,18 @@ public final class WideBvh {
             return node;
         }
 
-        /** Puts binary node {@code binaryNode} (its box, and what it becomes) in slot {@code slot} of {@code node}. */
+        /**
+         * Puts binary node {@code binaryNode} in slot {@code slot} of {@code node}: its box, and
+         * its leaf code if the plan makes it a leaf ({@link #EMPTY} until an inner child's own
+         * wide node exists, see {@link #fill}).
+         */
         void setChild(int node, int slot, int binaryNode) {
             int b = 6 * w * node + slot, s = 6 * binaryNode;
-            float[] nb = bin.bounds;
             for (int k = 0; k < 6; k++) {
-                boxes[b + k * w] = nb[s + k];
+                boxes[b + k * w] = bin.bounds[s + k];
             }
-            int meta = bin.links[2 * binaryNode + 1];
-            // An inner child's index is set once its own wide node exists (see fill).
-            children[w * node + slot] = meta >= 0 ? leafCode(bin.links[2 * binaryNode], meta) : EMPTY;
+            children[w * node + slot] = asLeaf(binaryNode) ? leafCode(start[binaryNode], below[binaryNode]) : EMPTY;
         }
-
-        /** Per binary node: its cheapest cost with 1..w slots of its parent ({@code w + 1} per node, slot 0 unused). */
-        double[] cost;
-        /** Per binary node and slot count i: for i = 1, 0 (a leaf) or 1 (a node of its own); for i ≥ 2, the slots of its first child, or 0 (as with i − 1). */
-        byte[] split;
-        /** Per binary node: the triangles below it and where they start in the leaf order. */
-        int[] below, start;
 
         /**
          * The optimal collapse's costs (Ylitie, Karras and Laine 2017), children before
@@ -319,11 +319,7 @@ public final class WideBvh {
             int[] slots = new int[w];
             int n = gather(binaryNode, w, slots, 0);
             for (int i = 0; i < n; i++) {
-                int s = slots[i], b = 6 * w * node + i, nb = 6 * s;
-                for (int k = 0; k < 6; k++) {
-                    boxes[b + k * w] = bin.bounds[nb + k];
-                }
-                children[w * node + i] = asLeaf(s) ? leafCode(start[s], below[s]) : EMPTY;
+                setChild(node, i, slots[i]);
             }
             for (int i = 0; i < n; i++) {
                 if (!asLeaf(slots[i])) {
