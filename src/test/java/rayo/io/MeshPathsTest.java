@@ -11,6 +11,7 @@ import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.time.Duration;
+import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -30,6 +31,12 @@ class MeshPathsTest {
     Path elsewhere;
     Path scenes;
     SceneFiles files;
+
+    /** The links the tests make point outside their folders on purpose: removed before JUnit cleans up. */
+    @AfterEach
+    void removeLinks() {
+        SymbolicLinks.remove(dir, elsewhere);
+    }
 
     @BeforeEach
     void setUp() throws IOException {

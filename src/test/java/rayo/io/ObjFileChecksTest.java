@@ -13,6 +13,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
+import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -26,6 +27,12 @@ class ObjFileChecksTest {
 
     @TempDir
     Path dir;
+
+    /** The links the tests make point outside their folders on purpose: removed before JUnit cleans up. */
+    @AfterEach
+    void removeLinks() {
+        SymbolicLinks.remove(dir);
+    }
 
     private static ObjFormatException refused(Path file) {
         ObjFormatException e = assertTimeoutPreemptively(Duration.ofSeconds(5),
