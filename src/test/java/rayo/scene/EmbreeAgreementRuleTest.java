@@ -16,7 +16,7 @@ import org.junit.jupiter.api.io.TempDir;
  * each way a ray can be bad, the edge of the t tolerance and each of its three terms, ties,
  * occlusion mode and the 0.01 % threshold; and the raybench file readers on malformed files.
  */
-public class EmbreeAgreementRuleTest {
+class EmbreeAgreementRuleTest {
 
     /** One ray from {@code (ox, 0, 0)} along +z, unbounded. */
     private static double[] oneRay(double ox) {

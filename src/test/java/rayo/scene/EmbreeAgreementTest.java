@@ -30,7 +30,7 @@ import rayo.math.Vector3;
  * only. On every ray, the any-hit and closest-hit queries agree on hit or miss. And the rule
  * itself is shown to flag wrong answers, on the same data.
  */
-public class EmbreeAgreementTest {
+class EmbreeAgreementTest {
 
     /** A committed ray set: the scene it belongs to, and its kind (primary, random, shadow). */
     record RaySet(String scene, Path obj, String kind) {

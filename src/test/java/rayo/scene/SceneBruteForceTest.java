@@ -39,6 +39,10 @@ import rayo.math.Vector3;
  */
 public class SceneBruteForceTest {
 
+    /** For JUnit (public: rayo.io's tests call its checks). */
+    public SceneBruteForceTest() {
+    }
+
     private static final int RAYS = 3000;
 
     @Test
