@@ -41,7 +41,17 @@ class MeshBvhTest {
                 Arguments.of("with degenerate triangles", withDegenerates(soup(300, 1, 11))),
                 Arguments.of("identical triangles", identical(50)),
                 Arguments.of("exponentially spaced", exponential(200)),
-                Arguments.of("one triangle", soup(1, 1, 3)));
+                Arguments.of("one triangle", soup(1, 1, 3)),
+                Arguments.of("2^21 vertices", spread(soup(200, 1, 17), 1 << 21)),
+                Arguments.of("more than 2^21 vertices", spread(soup(200, 1, 13), (1 << 21) + 600)));
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("meshes")
+    void theWideWalkReadsCornersInLeafOrderUnlessAVertexIndexNeedsMoreThan21Bits(String name, Mesh mesh) {
+        // (The scalar walk never does: its binary nodes leave no room in the memory budget.)
+        boolean fits = mesh.getVertexCount() <= 1 << 21;
+        assertEquals(mesh.tree() instanceof WideBvh && fits, mesh.hierarchy().packsVertices(), name);
     }
 
     @ParameterizedTest(name = "{0}")
@@ -382,6 +392,26 @@ class MeshBvhTest {
                 p[9 * i + 3 * c + 2] = cz + size * (r.nextDouble() - 0.5);
                 t[3 * i + c] = 3 * i + c;
             }
+        }
+        return new Mesh(p, t);
+    }
+
+    /**
+     * {@code mesh} with its vertices moved to the last of {@code vertices} slots (the others at
+     * the origin, used by no triangle), so that its vertex indices end at {@code vertices − 1}.
+     */
+    static Mesh spread(Mesh mesh, int vertices) {
+        int n = mesh.getVertexCount(), first = vertices - n;
+        double[] p = new double[3 * vertices];
+        for (int v = 0; v < n; v++) {
+            Vector3 x = mesh.getVertex(v);
+            p[3 * (first + v)] = x.x();
+            p[3 * (first + v) + 1] = x.y();
+            p[3 * (first + v) + 2] = x.z();
+        }
+        int[] t = triangles(mesh);
+        for (int i = 0; i < t.length; i++) {
+            t[i] += first;
         }
         return new Mesh(p, t);
     }

@@ -20,6 +20,13 @@ import java.util.Arrays;
  * triangle and one lookup: {@code shift = 31 − ⌈log₂ parts⌉}, and every part has at most
  * {@code 2^shift} triangles ({@link #fits}).
  *
+ * <p><b>Leaf vertices</b>: the wide walk reads a leaf's triangles from {@code vertices[k]}, the
+ * three vertex indices of leaf entry {@code k} packed in one long ({@value #VERTEX_BITS} bits
+ * each: {@code a | b << 21 | c << 42}), so the corners are one sequential load away instead
+ * of behind the part's index array: 8 more bytes a triangle, which the wide tree's smaller
+ * nodes leave room for within 64 (the binary tree's do not, so the scalar walk reads the index
+ * arrays). Without the copy too: a tree with a part of more than {@code 2^21} vertices.
+ *
  * <p>Of hits at equal {@code t}, the walks keep the least leaf entry (the first part, then
  * the least triangle index), so the triangle named does not depend on the tree's shape.
  *
@@ -38,6 +45,12 @@ public final class TriangleBvh {
     /** The vector walk's tree, or null. */
     private final WideBvh wide;
     private final int[] order;
+    /** The leaf entries' vertex indices in leaf order, packed ({@link #pack}), or null. */
+    private final long[] vertices;
+
+    /** The bits of one vertex index in {@link #vertices}. */
+    static final int VERTEX_BITS = 21;
+    private static final long VERTEX_MASK = (1L << VERTEX_BITS) - 1;
 
     private TriangleBvh(double[][] positions, int[][] triangles, int shift, BinaryBvh binary, WideBvh wide) {
         this.positions = positions;
@@ -47,6 +60,32 @@ public final class TriangleBvh {
         this.binary = binary;
         this.wide = wide;
         this.order = wide != null ? wide.order : binary != null ? binary.order : null;
+        this.vertices = wide == null ? null : pack(order, positions, triangles, shift, mask);
+    }
+
+    /**
+     * The vertex indices of the leaf entries {@code order}, one long each
+     * ({@code a | b << 21 | c << 42}), or null when some part has more than {@code 2^21}
+     * vertices.
+     */
+    private static long[] pack(int[] order, double[][] positions, int[][] triangles, int shift, int mask) {
+        for (double[] p : positions) {
+            if (p.length / 3 > VERTEX_MASK + 1) {
+                return null;
+            }
+        }
+        long[] packed = new long[order.length];
+        for (int k = 0; k < order.length; k++) {
+            int[] tri = triangles[order[k] >>> shift];
+            int i = 3 * (order[k] & mask);
+            packed[k] = tri[i] | (long) tri[i + 1] << VERTEX_BITS | (long) tri[i + 2] << 2 * VERTEX_BITS;
+        }
+        return packed;
+    }
+
+    /** Whether the walks read the triangles' corners from the leaf-order copy (not the parts' index arrays). */
+    public boolean packsVertices() {
+        return vertices != null;
     }
 
     /** The bits a leaf entry leaves for the triangle index when there are {@code parts} parts. */
@@ -215,7 +254,7 @@ public final class TriangleBvh {
                     continue;
                 }
             } else {
-                // (The same leaf loop as walkWide's: each walk keeps its loop inline, for the JIT.)
+                // (walkWide's leaf loop without the leaf-order copy: each walk keeps its loop inline, for the JIT.)
                 for (int k = links[2 * node], end = k + meta; k < end; k++) {
                     int e = order[k];
                     int[] tri = tris[e >>> sh];
@@ -264,6 +303,7 @@ public final class TriangleBvh {
         int fx = bvh.far(nx), fy = bvh.far(ny), fz = bvh.far(nz);
         boolean eight = bvh.width == 8, sorted = !anyHit;
         int[] order = this.order;
+        long[] corners = vertices;
         double[][] pos = positions;
         int[][] tris = triangles;
         int sh = shift, m = mask;
@@ -294,12 +334,22 @@ public final class TriangleBvh {
                     continue walk;
                 }
                 for (int k = WideBvh.leafFirst(child), end = k + WideBvh.leafCount(child); k < end; k++) {
-                    int e = order[k];
-                    int[] tri = tris[e >>> sh];
-                    int i = 3 * (e & m);
+                    int e = order[k], a, b, c;
+                    if (corners != null) {
+                        long v = corners[k];
+                        a = 3 * (int) (v & VERTEX_MASK);
+                        b = 3 * (int) (v >>> VERTEX_BITS & VERTEX_MASK);
+                        c = 3 * (int) (v >>> 2 * VERTEX_BITS);
+                    } else {
+                        int[] tri = tris[e >>> sh];
+                        int i = 3 * (e & m);
+                        a = 3 * tri[i];
+                        b = 3 * tri[i + 1];
+                        c = 3 * tri[i + 2];
+                    }
                     tested++;
-                    double t = Watertight.intersect(pos[e >>> sh], 3 * tri[i], 3 * tri[i + 1], 3 * tri[i + 2], kx, ky,
-                            kz, okx, oky, okz, sx, sy, sz, best, null);
+                    double t = Watertight.intersect(pos[e >>> sh], a, b, c, kx, ky, kz, okx, oky, okz, sx, sy, sz,
+                            best, null);
                     if (t != Double.POSITIVE_INFINITY && wins(t, e, best, bestEntry)) {
                         best = t;
                         bestEntry = e;
