@@ -21,8 +21,10 @@ git worktree add --detach "$OUT/base" "$REV" >/dev/null
 (cd "$OUT/base" && mvn -q -Pjmh package -DskipTests) && cp "$OUT/base/target/benchmarks.jar" "$OUT/base.jar"
 git worktree remove --force "$OUT/base"
 mvn -q -Pjmh package -DskipTests && cp target/benchmarks.jar "$OUT/work.jar"
-BUILDS=("$OUT/base.jar" "$OUT/work.jar")
+# The build loaded first runs slower than the same jar loaded later, so a copy of the base is
+# loaded first and thrown away; the ratios are taken against the second build, REV itself.
+BUILDS=("$OUT/base.jar" "$OUT/base.jar" "$OUT/work.jar")
 for props in "$@"; do BUILDS+=("$OUT/work.jar|$props"); done
-java --add-modules jdk.incubator.vector -Xmx10g -cp "$OUT/work.jar" rayo.bench.BuildComparison "$ROUNDS" \
+java --add-modules jdk.incubator.vector -Xmx12g -Dcompare.reference=1 -cp "$OUT/work.jar" rayo.bench.BuildComparison "$ROUNDS" \
     scenes/lecture/lecture.obj "${BUILDS[@]}" -- "$RAYS/lecture.primary.rays" "$RAYS/lecture.random.rays" \
     "$RAYS/lecture.shadow.rays"

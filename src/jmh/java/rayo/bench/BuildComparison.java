@@ -34,6 +34,11 @@ import java.util.Locale;
  * a build against itself came out within ±5 %, where separate JVMs minutes apart varied by
  * ±20 %. Compare builds that walk the same tree width: the builds share the JDK's Vector API
  * classes, and one that runs a 4-wide walk beside 8-wide ones slowed itself 1.1–3×.</p>
+ *
+ * <p>The build loaded first runs slower than the same jar loaded later (stop 12: 1.03–1.26×
+ * in one run), so a fair comparison loads a throw-away copy first and takes the ratios
+ * against a later build: {@code -Dcompare.reference=K} (default 0) names the build the
+ * ratios are taken against.</p>
  */
 public final class BuildComparison {
 
@@ -47,10 +52,15 @@ public final class BuildComparison {
             System.exit(2);
         }
         int rounds = Integer.parseInt(args[0]);
+        int reference = Integer.getInteger("compare.reference", 0);
         String obj = args[1];
         List<String> builds = Arrays.asList(args).subList(2, separator);
         String[] rays = Arrays.copyOfRange(args, separator + 1, args.length);
         int n = builds.size();
+        if (reference < 0 || reference >= n) {
+            System.err.println("compare.reference=" + reference + " names no build: there are " + n);
+            System.exit(2);
+        }
         Object[] runner = new Object[n];
         Method[] pass = new Method[n];
         String[] query = new String[n];
@@ -105,12 +115,12 @@ public final class BuildComparison {
                 Arrays.sort(sorted);
                 double[] ratio = new double[rounds];
                 for (int r = 0; r < rounds; r++) {
-                    ratio[r] = (double) ns[0][r] / ns[b][r];
+                    ratio[r] = (double) ns[reference][r] / ns[b][r];
                 }
                 Arrays.sort(ratio);
-                System.out.printf(Locale.ROOT, "  [%d] %-11s %6.0f ns/ray (%.2f Mrays/s)  speed vs [0]: %.3f (%.3f .. %.3f)%n",
+                System.out.printf(Locale.ROOT, "  [%d] %-11s %6.0f ns/ray (%.2f Mrays/s)  speed vs [%d]: %.3f (%.3f .. %.3f)%n",
                         b, q[b], (double) sorted[rounds / 2] / size[s], 1e3 * size[s] / sorted[rounds / 2],
-                        ratio[rounds / 2], ratio[0], ratio[rounds - 1]);
+                        reference, ratio[rounds / 2], ratio[0], ratio[rounds - 1]);
             }
         }
     }
