@@ -59,6 +59,8 @@ public final class TraversalStack {
     public double hitT;
     /** The winner record: its barycentrics {@code b₁, b₂}. */
     public final double[] hitBary = new double[2];
+    /** Scratch: the barycentrics of the last triangle a closest-hit walk found hit (the winner's are kept). */
+    public final double[] foundBary = new double[2];
 
     private TraversalStack() {
     }

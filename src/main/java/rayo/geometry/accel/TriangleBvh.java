@@ -223,7 +223,8 @@ public final class TriangleBvh {
         int sh = shift, m = mask;
         int[] stack = stacks.triangles;
         double[] entries = stacks.triangleEntries;
-        double best = maxDistance;
+        double[] found = anyHit ? null : stacks.foundBary;
+        double best = maxDistance, b1 = 0, b2 = 0;
         int bestEntry = -1, tested = 1, top = 0, node = 0;
         if (BinaryBvh.entry(box, 0, ox, oy, oz, ix, iy, iz, negative, best) == Double.POSITIVE_INFINITY) {
             node = -1;
@@ -261,7 +262,7 @@ public final class TriangleBvh {
                     int i = 3 * (e & m);
                     tested++;
                     double t = Watertight.intersect(pos[e >>> sh], 3 * tri[i], 3 * tri[i + 1], 3 * tri[i + 2], kx, ky,
-                            kz, okx, oky, okz, sx, sy, sz, best, null);
+                            kz, okx, oky, okz, sx, sy, sz, best, found);
                     if (t != Double.POSITIVE_INFINITY && wins(t, e, best, bestEntry)) {
                         best = t;
                         bestEntry = e;
@@ -269,6 +270,8 @@ public final class TriangleBvh {
                             top = 0;
                             break;
                         }
+                        b1 = found[0];
+                        b2 = found[1];
                     }
                 }
             }
@@ -282,7 +285,7 @@ public final class TriangleBvh {
                 }
             }
         }
-        return finish(best, bestEntry, anyHit, tested, cost, stacks, kx, ky, kz, okx, oky, okz, sx, sy, sz);
+        return finish(best, bestEntry, b1, b2, anyHit, tested, cost, stacks);
     }
 
     /**
@@ -310,7 +313,8 @@ public final class TriangleBvh {
         int[] stack = stacks.triangles;
         double[] entries = stacks.triangleEntries;
         double[] lanes = stacks.lanes;
-        double best = maxDistance;
+        double[] found = anyHit ? null : stacks.foundBary;
+        double best = maxDistance, b1 = 0, b2 = 0;
         int bestEntry = -1, tested = 0, top = 0, node = 0;
         walk:
         while (true) {
@@ -349,19 +353,21 @@ public final class TriangleBvh {
                     }
                     tested++;
                     double t = Watertight.intersect(pos[e >>> sh], a, b, c, kx, ky, kz, okx, oky, okz, sx, sy, sz,
-                            best, null);
+                            best, found);
                     if (t != Double.POSITIVE_INFINITY && wins(t, e, best, bestEntry)) {
                         best = t;
                         bestEntry = e;
                         if (anyHit) {
                             break walk;
                         }
+                        b1 = found[0];
+                        b2 = found[1];
                     }
                 }
             }
             break;
         }
-        return finish(best, bestEntry, anyHit, tested, cost, stacks, kx, ky, kz, okx, oky, okz, sx, sy, sz);
+        return finish(best, bestEntry, b1, b2, anyHit, tested, cost, stacks);
     }
 
     /**
@@ -378,11 +384,10 @@ public final class TriangleBvh {
 
     /**
      * The end of a walk: counts its work, and for a closest hit leaves the winner in the
-     * record (the same kernel on the winner alone gives the same {@code t}, and its
-     * barycentrics).
+     * record, with the barycentrics {@code b1, b2} the kernel gave when it found the hit.
      */
-    private double finish(double best, int bestEntry, boolean anyHit, int tested, int[] cost, TraversalStack stacks,
-            int kx, int ky, int kz, double okx, double oky, double okz, double sx, double sy, double sz) {
+    private double finish(double best, int bestEntry, double b1, double b2, boolean anyHit, int tested, int[] cost,
+            TraversalStack stacks) {
         if (cost != null) {
             cost[0] += tested;
         }
@@ -390,15 +395,13 @@ public final class TriangleBvh {
             return Double.POSITIVE_INFINITY;
         }
         if (!anyHit) {
-            int part = bestEntry >>> shift, triangle = bestEntry & mask;
-            int[] tri = triangles[part];
-            int i = 3 * triangle;
-            Watertight.intersect(positions[part], 3 * tri[i], 3 * tri[i + 1], 3 * tri[i + 2], kx, ky, kz, okx, oky,
-                    okz, sx, sy, sz, Double.POSITIVE_INFINITY, stacks.hitBary);
+            int part = bestEntry >>> shift;
             stacks.hitPart = part;
-            stacks.hitGeometry = tri;
-            stacks.hitTriangle = triangle;
+            stacks.hitGeometry = triangles[part];
+            stacks.hitTriangle = bestEntry & mask;
             stacks.hitT = best;
+            stacks.hitBary[0] = b1;
+            stacks.hitBary[1] = b2;
         }
         return best;
     }
