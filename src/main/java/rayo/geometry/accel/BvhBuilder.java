@@ -7,8 +7,10 @@ package rayo.geometry.accel;
  * walks read it collapsed 4 or 8 wide ({@link WideBvh#collapse}).
  *
  * <p>At a node of {@code n} primitives with box area {@code A}, the centroids are binned
- * into {@value #BINS} equal slabs along the axis where their extent is largest. For each of
- * the {@code BINS − 1} planes between bins, the cost of splitting there is
+ * into {@code b = min(}{@value #BINS}{@code , n)} equal slabs along each axis where they
+ * spread, in one pass (as Embree bins; pbrt bins only along the axis of largest extent),
+ * or, below {@value #ALL_AXES} primitives, along the widest axis only. For each of the
+ * planes between bins, the cost of splitting there is
  * <pre>
  * C(split) = C_trav + (A_L·n_L + A_R·n_R) / A        (C_trav = 1, one primitive test = 1)
  * </pre>
@@ -27,7 +29,12 @@ package rayo.geometry.accel;
  */
 public final class BvhBuilder {
 
-    public static final int BINS = 16;
+    /**
+     * Bins per axis. On the lecture scene, 32 bins on all three axes instead of 16 on the
+     * widest one cut the tests per ray by 5 % (camera and incoherent rays) and 9 % (shadow
+     * segments), for a build 1.27× longer (docs/benchmarks.md, stop 12).
+     */
+    public static final int BINS = 32;
     public static final int MAX_LEAF = 8;
     public static final int MIN_SPLIT = 5;
     public static final int MAX_SAH_DEPTH = 48;
@@ -37,6 +44,12 @@ public final class BvhBuilder {
      */
     public static final int MAX_PRIMITIVES = (1 << 27) - 1;
     private static final double TRAVERSAL_COST = 1;
+    /**
+     * Nodes of at least this many primitives bin along all three axes, smaller ones along the
+     * widest: binning the bottom levels on three axes as well cost a fifth of the build and
+     * saved under 1 % of the tests.
+     */
+    public static final int ALL_AXES = 64;
 
     private final double[] boxes;
     private final double[] centroids;
@@ -46,10 +59,12 @@ public final class BvhBuilder {
     private int nodeCount;
     private int depth;
 
-    // Scratch for the bins, reused at every node.
-    private final int[] binCount = new int[BINS];
-    private final double[] binBox = new double[6 * BINS];
+    // Scratch for the bins of the three axes (axis-major), reused at every node.
+    private final int[] binCount = new int[3 * BINS];
+    private final double[] binBox = new double[3 * 6 * BINS];
     private final double[] rightArea = new double[BINS];
+    /** The axis of the plane {@link #sahSplit} chose. */
+    private int splitAxis;
 
     private BvhBuilder(double[] boxes, int[] ids) {
         this.boxes = boxes;
@@ -109,14 +124,13 @@ public final class BvhBuilder {
         }
         double ex = cx1 - cx0, ey = cy1 - cy0, ez = cz1 - cz0;
         int axis = ex >= ey && ex >= ez ? 0 : ey >= ez ? 1 : 2;
-        double lo = axis == 0 ? cx0 : axis == 1 ? cy0 : cz0;
-        double extent = axis == 0 ? ex : axis == 1 ? ey : ez;
         int mid = -1;
-        if (extent > 0 && level < MAX_SAH_DEPTH) {
-            mid = sahSplit(start, end, axis, lo, extent, area(bx0, by0, bz0, bx1, by1, bz1));
+        if ((ex > 0 || ey > 0 || ez > 0) && level < MAX_SAH_DEPTH) {
+            mid = sahSplit(start, end, cx0, cy0, cz0, ex, ey, ez, area(bx0, by0, bz0, bx1, by1, bz1));
             if (mid == 0) {
                 return leaf(node, start, n);
             }
+            axis = mid > 0 ? splitAxis : axis;
         }
         if (mid <= start || mid >= end) {
             if (n <= MAX_LEAF) {
@@ -132,53 +146,75 @@ public final class BvhBuilder {
     }
 
     /**
-     * Bins the centroids along {@code axis}, finds the cheapest plane and partitions
-     * {@code order[start .. end−1]} by it; returns the first position of the second half,
+     * Bins the centroids along each axis of positive extent ({@code e} from {@code c0}), finds
+     * the cheapest plane of the three axes and partitions {@code order[start .. end−1]} by it
+     * (its axis left in {@link #splitAxis}); returns the first position of the second half,
      * 0 when a leaf is cheaper, or −1 when no plane separates anything.
      */
-    private int sahSplit(int start, int end, int axis, double lo, double extent, double nodeArea) {
-        java.util.Arrays.fill(binCount, 0);
-        for (int k = 0; k < BINS; k++) {
+    private int sahSplit(int start, int end, double cx0, double cy0, double cz0, double ex, double ey, double ez,
+            double nodeArea) {
+        int n = end - start, bins = Math.min(BINS, n); // (a small node needs no more bins than it has primitives)
+        java.util.Arrays.fill(binCount, 0, 3 * bins, 0);
+        for (int k = 0; k < 3 * bins; k++) {
             binBox[6 * k] = binBox[6 * k + 1] = binBox[6 * k + 2] = Double.POSITIVE_INFINITY;
             binBox[6 * k + 3] = binBox[6 * k + 4] = binBox[6 * k + 5] = Double.NEGATIVE_INFINITY;
         }
-        double scale = BINS / extent;
+        double sx = ex > 0 ? bins / ex : 0, sy = ey > 0 ? bins / ey : 0, sz = ez > 0 ? bins / ez : 0;
+        if (n < ALL_AXES) {
+            // A small node bins along its widest axis only: the other two gained next to nothing.
+            int widest = ex >= ey && ex >= ez ? 0 : ey >= ez ? 1 : 2;
+            sx = widest == 0 ? sx : 0;
+            sy = widest == 1 ? sy : 0;
+            sz = widest == 2 ? sz : 0;
+        }
         for (int i = start; i < end; i++) {
-            int id = order[i];
-            int k = bin(centroids[3 * id + axis], lo, scale);
-            binCount[k]++;
-            int b = 6 * id, o = 6 * k;
-            for (int j = 0; j < 3; j++) {
-                binBox[o + j] = min(binBox[o + j], boxes[b + j]);
-                binBox[o + 3 + j] = max(binBox[o + 3 + j], boxes[b + 3 + j]);
+            int b = 6 * order[i];
+            double x0 = boxes[b], y0 = boxes[b + 1], z0 = boxes[b + 2];
+            double x1 = boxes[b + 3], y1 = boxes[b + 4], z1 = boxes[b + 5];
+            // (The centroids as the constructor computes them, bit for bit, for the partition.)
+            if (sx > 0) {
+                addToBin(bin(0.5 * (x0 + x1), cx0, sx, bins), x0, y0, z0, x1, y1, z1);
+            }
+            if (sy > 0) {
+                addToBin(bins + bin(0.5 * (y0 + y1), cy0, sy, bins), x0, y0, z0, x1, y1, z1);
+            }
+            if (sz > 0) {
+                addToBin(2 * bins + bin(0.5 * (z0 + z1), cz0, sz, bins), x0, y0, z0, x1, y1, z1);
             }
         }
-        // Sweep from the right: area and count of bins k..BINS−1.
-        double x0 = Double.POSITIVE_INFINITY, y0 = x0, z0 = x0, x1 = -x0, y1 = -x0, z1 = -x0;
-        for (int k = BINS - 1; k > 0; k--) {
-            int o = 6 * k;
-            x0 = min(x0, binBox[o]); y0 = min(y0, binBox[o + 1]); z0 = min(z0, binBox[o + 2]);
-            x1 = max(x1, binBox[o + 3]); y1 = max(y1, binBox[o + 4]); z1 = max(z1, binBox[o + 5]);
-            rightArea[k] = area(x0, y0, z0, x1, y1, z1);
-        }
-        // Sweep from the left, pricing the plane between bin k−1 and bin k.
-        x0 = Double.POSITIVE_INFINITY; y0 = x0; z0 = x0; x1 = -x0; y1 = -x0; z1 = -x0;
-        int leftCount = 0, n = end - start;
         double bestCost = Double.POSITIVE_INFINITY;
-        int bestPlane = -1;
-        for (int k = 1; k < BINS; k++) {
-            int o = 6 * (k - 1);
-            x0 = min(x0, binBox[o]); y0 = min(y0, binBox[o + 1]); z0 = min(z0, binBox[o + 2]);
-            x1 = max(x1, binBox[o + 3]); y1 = max(y1, binBox[o + 4]); z1 = max(z1, binBox[o + 5]);
-            leftCount += binCount[k - 1];
-            int rightCount = n - leftCount;
-            if (leftCount == 0 || rightCount == 0) {
-                continue;
+        int bestPlane = -1, bestAxis = -1;
+        for (int axis = 0; axis < 3; axis++) {
+            if ((axis == 0 ? sx : axis == 1 ? sy : sz) == 0) {
+                continue; // not binned
             }
-            double cost = area(x0, y0, z0, x1, y1, z1) * leftCount + rightArea[k] * rightCount;
-            if (cost < bestCost) {
-                bestCost = cost;
-                bestPlane = k;
+            int first = axis * bins;
+            // Sweep from the right: area and count of bins k..bins−1.
+            double x0 = Double.POSITIVE_INFINITY, y0 = x0, z0 = x0, x1 = -x0, y1 = -x0, z1 = -x0;
+            for (int k = bins - 1; k > 0; k--) {
+                int o = 6 * (first + k);
+                x0 = Math.min(x0, binBox[o]); y0 = Math.min(y0, binBox[o + 1]); z0 = Math.min(z0, binBox[o + 2]);
+                x1 = Math.max(x1, binBox[o + 3]); y1 = Math.max(y1, binBox[o + 4]); z1 = Math.max(z1, binBox[o + 5]);
+                rightArea[k] = area(x0, y0, z0, x1, y1, z1);
+            }
+            // Sweep from the left, pricing the plane between bin k−1 and bin k.
+            x0 = Double.POSITIVE_INFINITY; y0 = x0; z0 = x0; x1 = -x0; y1 = -x0; z1 = -x0;
+            int leftCount = 0;
+            for (int k = 1; k < bins; k++) {
+                int o = 6 * (first + k - 1);
+                x0 = Math.min(x0, binBox[o]); y0 = Math.min(y0, binBox[o + 1]); z0 = Math.min(z0, binBox[o + 2]);
+                x1 = Math.max(x1, binBox[o + 3]); y1 = Math.max(y1, binBox[o + 4]); z1 = Math.max(z1, binBox[o + 5]);
+                leftCount += binCount[first + k - 1];
+                int rightCount = n - leftCount;
+                if (leftCount == 0 || rightCount == 0) {
+                    continue;
+                }
+                double cost = area(x0, y0, z0, x1, y1, z1) * leftCount + rightArea[k] * rightCount;
+                if (cost < bestCost) {
+                    bestCost = cost;
+                    bestPlane = k;
+                    bestAxis = axis;
+                }
             }
         }
         if (bestPlane < 0) {
@@ -189,9 +225,10 @@ public final class BvhBuilder {
             return 0;
         }
         // Partition: ids whose bin is below the plane first.
+        double lo = bestAxis == 0 ? cx0 : bestAxis == 1 ? cy0 : cz0, scale = bestAxis == 0 ? sx : bestAxis == 1 ? sy : sz;
         int i = start, j = end - 1;
         while (i <= j) {
-            if (bin(centroids[3 * order[i] + axis], lo, scale) < bestPlane) {
+            if (bin(centroids[3 * order[i] + bestAxis], lo, scale, bins) < bestPlane) {
                 i++;
             } else {
                 int swap = order[i];
@@ -199,7 +236,20 @@ public final class BvhBuilder {
                 order[j--] = swap;
             }
         }
+        splitAxis = bestAxis;
         return i;
+    }
+
+    /** Adds a primitive's box to bin {@code k} (of the three axes' bins). */
+    private void addToBin(int k, double x0, double y0, double z0, double x1, double y1, double z1) {
+        binCount[k]++;
+        int o = 6 * k;
+        binBox[o] = Math.min(binBox[o], x0);
+        binBox[o + 1] = Math.min(binBox[o + 1], y0);
+        binBox[o + 2] = Math.min(binBox[o + 2], z0);
+        binBox[o + 3] = Math.max(binBox[o + 3], x1);
+        binBox[o + 4] = Math.max(binBox[o + 4], y1);
+        binBox[o + 5] = Math.max(binBox[o + 5], z1);
     }
 
     // Plain comparisons rather than Math.min/max: those must order −0 and NaN, which bounds of
@@ -213,9 +263,10 @@ public final class BvhBuilder {
         return a > b ? a : b;
     }
 
-    private static int bin(double c, double lo, double scale) {
+    /** The bin of centroid coordinate {@code c} among {@code bins} from {@code lo}, {@code scale} bins a unit. */
+    private static int bin(double c, double lo, double scale, int bins) {
         int k = (int) ((c - lo) * scale);
-        return k < 0 ? 0 : k >= BINS ? BINS - 1 : k;
+        return k < 0 ? 0 : k >= bins ? bins - 1 : k;
     }
 
     private static double area(double x0, double y0, double z0, double x1, double y1, double z1) {
