@@ -16,7 +16,11 @@ mvn -q -Pjmh package -DskipTests
 SETS="$OUT/rays/lecture.primary.rays $OUT/rays/lecture.random.rays $OUT/rays/lecture.shadow.rays"
 "$RAYBENCH/build/embree_ref" --trace-quality high --json "$OUT/embree-1.json" scenes/lecture/lecture.obj $SETS | tee "$OUT/embree-1.txt"
 VECTOR="--add-modules jdk.incubator.vector"
-java $VECTOR -Xmx8g -cp target/benchmarks.jar rayo.bench.RayBench scenes/lecture/lecture.obj $SETS | tee "$OUT/rayo-jdk17.txt"
+# The heap committed and touched before timing: a heap that grows during the timed passes pays
+# the kernel's first-touch page faults on every new page, which halved intersect's rate (it
+# allocates its CollisionData) on incoherent rays in some runs of stop 12.
+HEAP="-Xms8g -Xmx8g -XX:+AlwaysPreTouch"
+java $VECTOR $HEAP -cp target/benchmarks.jar rayo.bench.RayBench scenes/lecture/lecture.obj $SETS | tee "$OUT/rayo-jdk17.txt"
 for s in primary random; do
     python3 "$RAYBENCH/compare_results.py" "$OUT/rays/lecture.$s.embree.result" "$OUT/rays/lecture.$s.rayo.result" \
         --rays "$OUT/rays/lecture.$s.rays" | tee "$OUT/compare-$s.txt"
@@ -24,11 +28,11 @@ done
 python3 "$RAYBENCH/compare_results.py" "$OUT/rays/lecture.shadow.embree.result" "$OUT/rays/lecture.shadow.rayo.result" \
     --occlusion | tee "$OUT/compare-shadow.txt"
 if [ -x "$JDK25" ]; then
-    "$JDK25" $VECTOR -Xmx8g -cp target/benchmarks.jar rayo.bench.RayBench scenes/lecture/lecture.obj $SETS | tee "$OUT/rayo-jdk25.txt"
+    "$JDK25" $VECTOR $HEAP -cp target/benchmarks.jar rayo.bench.RayBench scenes/lecture/lecture.obj $SETS | tee "$OUT/rayo-jdk25.txt"
 fi
 # What runs without the flag: the binary tree and scalar box tests (results checked too).
 mkdir -p "$OUT/scalar"
-java -Xmx8g -cp target/benchmarks.jar rayo.bench.RayBench --result-dir "$OUT/scalar" scenes/lecture/lecture.obj $SETS \
+java $HEAP -cp target/benchmarks.jar rayo.bench.RayBench --result-dir "$OUT/scalar" scenes/lecture/lecture.obj $SETS \
     | tee "$OUT/rayo-jdk17-scalar.txt"
 for s in primary random; do
     python3 "$RAYBENCH/compare_results.py" "$OUT/rays/lecture.$s.embree.result" "$OUT/scalar/lecture.$s.rayo.result" \

@@ -107,7 +107,8 @@ public final class RayBench {
                 object[i] = hit.isHit() ? hit.getObjectIndex() : -1;
                 triangle[i] = hit.isHit() ? hit.getTriangleIndex() : -1;
             }
-            Path out = (resultDir == null ? path.toAbsolutePath().getParent() : resultDir).resolve(name + ".rayo.result");
+            Path dir = resultDir == null ? path.toAbsolutePath().getParent() : Files.createDirectories(resultDir);
+            Path out = dir.resolve(name + ".rayo.result");
             writeResults(out, t, object, triangle);
             System.out.println("  wrote " + out);
         }
