@@ -26,11 +26,15 @@ import rayo.scene.Scene;
  *
  * <p>{@code hitDistance} is the allocation-free query a renderer's inner loop would use;
  * {@code intersect} adds the winner's full {@link CollisionData} (point, normals, UV).
+ *
+ * <p>The heap is committed and touched at start-up ({@code -Xms4g -XX:+AlwaysPreTouch}): in a
+ * heap that grows while it is measured, {@code intersect}'s 64 bytes a query land on pages the
+ * kernel has to fault in, and its iterations fell to a fifth at random (stop 12).
  */
 @State(Scope.Benchmark)
 @BenchmarkMode(Mode.Throughput)
 @OutputTimeUnit(TimeUnit.SECONDS)
-@Fork(value = 1, jvmArgsAppend = {"-Xmx4g"})
+@Fork(value = 1, jvmArgsAppend = {"-Xms4g", "-Xmx4g", "-XX:+AlwaysPreTouch"})
 @Warmup(iterations = 4, time = 2)
 @Measurement(iterations = 6, time = 2)
 public class SceneBenchmark {
