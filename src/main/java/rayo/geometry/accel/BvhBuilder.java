@@ -32,7 +32,7 @@ public final class BvhBuilder {
     /**
      * Bins per axis. On the lecture scene, 32 bins on all three axes instead of 16 on the
      * widest one cut the tests per ray by 5 % (camera and incoherent rays) and 9 % (shadow
-     * segments), for a build 1.27× longer (docs/benchmarks.md, stop 12).
+     * segments), for a build 1.24× longer (docs/benchmarks.md, stop 12).
      */
     public static final int BINS = 32;
     public static final int MAX_LEAF = 8;
@@ -254,7 +254,8 @@ public final class BvhBuilder {
 
     // Plain comparisons rather than Math.min/max: those must order −0 and NaN, which bounds of
     // finite coordinates never meet, and measured about 2 ns each here against a fraction for
-    // these (a running bound rarely changes, so the branch predicts well).
+    // these (a running bound rarely changes, so the branch predicts well). The bins' bounds, which
+    // a random primitive changes, use Math.min/max: branch-free, the build 1.3× faster there.
     public static double min(double a, double b) {
         return a < b ? a : b;
     }
