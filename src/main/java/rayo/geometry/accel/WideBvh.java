@@ -33,10 +33,11 @@ package rayo.geometry.accel;
  * </pre>
  * with {@code c_node = 1} per node visit and {@code c_tri = 0.3} per triangle (a visit costs
  * about three triangle tests here, mostly in waiting for the node's lines). On the lecture
- * scene this fills 6.6 of 8 slots (the greedy collapse it replaces, opening the child of
- * largest area, left 4.1, and 41 % of the nodes with two children), needs 24,507 nodes
- * instead of 45,921, and walks 1.02–1.05 / 1.10–1.13 / 1.16–1.17× as fast on camera,
- * incoherent and shadow rays, measured in one JVM (docs/benchmarks.md, stop 11). Child slots
+ * scene this filled 6.6 of 8 slots (the greedy collapse it replaced, opening the child of
+ * largest area, left 4.1, and 41 % of the nodes with two children), needed 24,507 nodes
+ * instead of 45,921, and walked 1.02–1.05 / 1.10–1.13 / 1.16–1.17× as fast on camera,
+ * incoherent and shadow rays, measured in one JVM (docs/benchmarks.md, stop 11); over stop
+ * 12's three-axis SAH tree it fills 6.74 of 8 slots with 23,725 nodes. Child slots
  * keep the binary tree's left-to-right order. The inner children of a node get consecutive
  * nodes (then each is filled in turn, depth first), so the siblings a ray enters lie side by
  * side in memory: 1.04–1.07× on incoherent and shadow rays (stop 10).
