@@ -76,12 +76,13 @@ public final class RayBench {
             String name = path.getFileName().toString().replaceFirst("\\.rays$", "");
             System.out.printf(Locale.ROOT, "rays %s: %d%n", path.getFileName(), rays.length);
             if (costOnly) {
-                long work = 0;
+                long work = 0, anyHit = 0;
                 for (Ray ray : rays) {
                     work += scene.traversalCost(ray);
+                    anyHit += scene.occlusionCost(ray);
                 }
-                System.out.printf(Locale.ROOT, "  traversal cost: %.2f box and primitive tests per ray%n",
-                        (double) work / rays.length);
+                System.out.printf(Locale.ROOT, "  traversal cost: %.2f box and primitive tests per ray (any hit: %.2f)%n",
+                        (double) work / rays.length, (double) anyHit / rays.length);
                 continue;
             }
             double[] t = new double[rays.length];

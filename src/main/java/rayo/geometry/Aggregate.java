@@ -272,6 +272,22 @@ public final class Aggregate {
     }
 
     /**
+     * The work of the any-hit query of {@code ray} ({@link #intersects}), counted as
+     * {@link #traversalCost} counts it: the walk stops at the first hit it finds, so this is at
+     * most what the closest-hit query costs on a ray that misses, and usually less on one that
+     * is blocked.
+     *
+     * @param ray the ray in world space; its maximum distance bounds the segment
+     * @return the work count, 0 for an empty aggregate
+     * @throws NullPointerException if {@code ray} is null
+     */
+    public int occlusionCost(Ray ray) {
+        int[] cost = new int[1];
+        traverse(ray, true, cost, TraversalStack.get());
+        return cost[0];
+    }
+
+    /**
      * The nearest {@code t ≤ maxDistance} along {@code ray} (or, with {@code anyHit}, the
      * first found), front to back through the hierarchy, then the unbounded primitives; the
      * index of the primitive hit is left in {@code stacks.hitObject}. {@code cost[0]} counts

@@ -239,6 +239,18 @@ public final class Scene {
     }
 
     /**
+     * How much work the any-hit query {@link #intersects} does on {@code ray}, counted as
+     * {@link #traversalCost} counts it; the walk stops at the first hit it finds.
+     *
+     * @param ray the segment in world space; its maximum distance bounds it
+     * @return the work count, 0 for an empty scene
+     * @throws NullPointerException if {@code ray} is null
+     */
+    public int occlusionCost(Ray ray) {
+        return aggregate.occlusionCost(Objects.requireNonNull(ray, "ray"));
+    }
+
+    /**
      * The number of objects.
      *
      * @return how many objects the scene has (a mesh or a group counts as one)

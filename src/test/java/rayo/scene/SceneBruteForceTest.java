@@ -155,8 +155,35 @@ public class SceneBruteForceTest {
         assertFalse(empty.intersects(ray));
         assertTrue(empty.visible(Vector3.ZERO, Vector3.UNIT_X));
         assertEquals(0, empty.traversalCost(ray));
+        assertEquals(0, empty.occlusionCost(ray));
         assertEquals(0, empty.getObjectCount());
         assertEquals(null, empty.getBounds());
+    }
+
+    /**
+     * The any-hit query's work: on a ray that misses everything, and on a segment that ends
+     * before everything, the any-hit and closest-hit walks enter the same boxes (no hit stops
+     * or culls either), so they cost the same; a blocked segment walks down to a triangle.
+     */
+    @Test
+    void theOcclusionCostCountsTheAnyHitWalk() {
+        Scene.Builder builder = Scene.builder();
+        for (int i = 0; i < 64; i++) {
+            builder.add(TestMeshes.sphere(8, 16, 1).withTransform(
+                    Transform.translation(new Vector3(3 * (i % 8), 3 * (i / 8), 0))));
+        }
+        Scene scene = builder.build();
+        Ray miss = new Ray(new Vector3(-5, 1.5, 0), new Vector3(1, 0, 0));
+        assertFalse(scene.intersects(miss));
+        assertTrue(scene.traversalCost(miss) > 8, "the miss enters the scene's boxes");
+        assertEquals(scene.traversalCost(miss), scene.occlusionCost(miss), "a miss walks the same boxes");
+        Ray shortSegment = new Ray(new Vector3(-5, 0.01, 0.02), new Vector3(1, 0, 0), 1);
+        assertFalse(scene.intersects(shortSegment));
+        assertEquals(scene.traversalCost(shortSegment), scene.occlusionCost(shortSegment));
+        Ray row = new Ray(new Vector3(-5, 0.01, 0.02), new Vector3(1, 0, 0));
+        assertTrue(scene.intersects(row));
+        assertTrue(scene.occlusionCost(row) > scene.occlusionCost(shortSegment) + 1,
+                "a blocked segment walks down to the triangle it hits");
     }
 
     @Test
