@@ -195,9 +195,19 @@ class MeshBvhTest {
         nodesSeen[node]++;
         int w = wide.width, depth = 0, used = 0, previousInner = -1;
         boolean emptySeen = false;
+        double previousArea = Double.POSITIVE_INFINITY;
         for (int c = 0; c < w; c++) {
             int child = wide.children[w * node + c];
             int b = 6 * w * node + c;
+            if (child != WideBvh.EMPTY) {
+                double dx = (double) wide.boxes[b + 3 * w] - wide.boxes[b];
+                double dy = (double) wide.boxes[b + 4 * w] - wide.boxes[b + w];
+                double dz = (double) wide.boxes[b + 5 * w] - wide.boxes[b + 2 * w];
+                double area = dx * dy + dy * dz + dz * dx;
+                assertTrue(area <= previousArea, "node " + node + "'s slots are ordered largest box first: slot " + c
+                        + " has area " + area + " after " + previousArea);
+                previousArea = area;
+            }
             if (child == WideBvh.EMPTY) {
                 emptySeen = true;
                 assertEquals(Float.POSITIVE_INFINITY, wide.boxes[b], "an empty slot's box is empty");

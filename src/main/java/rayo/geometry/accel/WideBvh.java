@@ -37,8 +37,12 @@ package rayo.geometry.accel;
  * largest area, left 4.1, and 41 % of the nodes with two children), needed 24,507 nodes
  * instead of 45,921, and walked 1.02–1.05 / 1.10–1.13 / 1.16–1.17× as fast on camera,
  * incoherent and shadow rays, measured in one JVM (docs/benchmarks.md, stop 11); over stop
- * 12's three-axis SAH tree it fills 6.74 of 8 slots with 23,725 nodes. Child slots
- * keep the binary tree's left-to-right order. The inner children of a node get consecutive
+ * 12's three-axis SAH tree it fills 6.74 of 8 slots with 23,725 nodes. A node's slots are
+ * ordered by box area, largest first: the closest-hit walk sorts the children it enters by
+ * their entry distance, but the any-hit walk pushes them in slot order and so pops the
+ * smallest box first, which on shadow segments tested 6 % fewer boxes and triangles and ran
+ * 1.19× as fast as the binary tree's left-to-right order (docs/benchmarks.md, stop 13).
+ * The inner children of a node get consecutive
  * nodes (then each is filled in turn, depth first), so the siblings a ray enters lie side by
  * side in memory: 1.04–1.07× on incoherent and shadow rays (stop 10).
  *
@@ -319,6 +323,7 @@ public final class WideBvh {
             depth = Math.max(depth, level);
             int[] slots = new int[w];
             int n = gather(binaryNode, w, slots, 0);
+            largestFirst(slots, n);
             for (int i = 0; i < n; i++) {
                 setChild(node, i, slots[i]);
             }
@@ -332,6 +337,24 @@ public final class WideBvh {
                 if (!asLeaf(slots[i])) {
                     fill(children[w * node + i], slots[i], level + 1);
                 }
+            }
+        }
+
+        /**
+         * Orders a node's slots by box area, largest first (a stable insertion sort), so that
+         * the any-hit walk, which pops the children it enters last slot first without sorting
+         * them, tries the smallest box first (see the class comment).
+         */
+        void largestFirst(int[] slots, int n) {
+            for (int i = 1; i < n; i++) {
+                int s = slots[i];
+                double a = area(s);
+                int j = i - 1;
+                while (j >= 0 && area(slots[j]) < a) {
+                    slots[j + 1] = slots[j];
+                    j--;
+                }
+                slots[j + 1] = s;
             }
         }
 
