@@ -269,9 +269,11 @@ class MeshBvhTest {
         assertTrue(level <= bvh.depth);
         int meta = bvh.links[2 * node + 1];
         if (meta < 0) {
-            assertTrue(-1 - meta <= 2, "axis");
+            assertTrue(meta >= -8 && BinaryBvh.splitAxis(meta) <= 2, "axis");
             int first = node + 1, second = bvh.links[2 * node];
             assertTrue(second > first, "depth-first layout");
+            assertEquals(area(bvh.bounds, second) < area(bvh.bounds, first), BinaryBvh.secondIsSmaller(meta),
+                    "node " + node + " marks whether its second child's box is the smaller");
             for (int child : new int[] {first, second}) {
                 for (int a = 0; a < 3; a++) {
                     assertTrue(bvh.bounds[6 * node + a] <= bvh.bounds[6 * child + a]);

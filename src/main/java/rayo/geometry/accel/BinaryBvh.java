@@ -16,8 +16,10 @@ package rayo.geometry.accel;
  * <li>{@code links[2i]}: for a leaf the first position in {@link #order}, for an inner node
  *     the index of its second child;</li>
  * <li>{@code links[2i+1]}: for a leaf the number of primitives ({@code ≥ 1}), for an inner
- *     node {@code −1 − axis} of its split (so it is negative); the second child holds the
- *     primitives with the larger centroids along that axis.</li>
+ *     node {@code −1 − axis − 4s} (so it is negative), {@code axis} that of its split (the
+ *     second child holds the primitives with the larger centroids along it) and {@code s = 1}
+ *     when the second child's box has the smaller area ({@link #secondIsSmaller}): the
+ *     any-hit walk enters the smaller of two boxes first.</li>
  * </ul>
  * 32 bytes per node. {@code order[first .. first+count−1]} are the primitive ids of a leaf.
  *
@@ -43,6 +45,26 @@ public final class BinaryBvh {
      * farther, and differ from testing every triangle.
      */
     public static final double CULL_SCALE = 1 + 0x1p-30;
+
+    /** An inner node's {@code links[2i+1]}: {@code −1 − axis − 4s} (see the class comment). */
+    static int innerMeta(int axis, boolean secondSmaller) {
+        return -1 - axis - (secondSmaller ? 4 : 0);
+    }
+
+    /** The split axis of an inner node whose {@code links[2i+1]} is {@code meta}. */
+    public static int splitAxis(int meta) {
+        return (-1 - meta) & 3;
+    }
+
+    /**
+     * Whether the second child of an inner node whose {@code links[2i+1]} is {@code meta} has
+     * the smaller box: the any-hit walk, which stops at any hit, enters it first when the ray
+     * enters both (on raybench's shadow segments, 6 % fewer tests and 1.16× as fast as entering
+     * the nearer first; docs/benchmarks.md, stop 13).
+     */
+    public static boolean secondIsSmaller(int meta) {
+        return meta <= -5;
+    }
 
     public final float[] bounds;
     public final int[] links;

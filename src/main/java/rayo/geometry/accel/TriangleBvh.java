@@ -204,7 +204,8 @@ public final class TriangleBvh {
     /**
      * The binary walk, front to back: at an inner node both children's boxes are tested, the
      * nearer entered first and the farther kept with its entry distance; a kept node is dropped
-     * if the nearest hit so far comes before its box.
+     * if the nearest hit so far comes before its box. The any-hit walk enters the smaller box
+     * first instead ({@link BinaryBvh#secondIsSmaller}).
      */
     private double walkBinary(double ox, double oy, double oz, double dx, double dy, double dz, double ix, double iy,
             double iz, double maxDistance, boolean anyHit, int[] cost, TraversalStack stacks) {
@@ -237,7 +238,10 @@ public final class TriangleBvh {
                 double t1 = BinaryBvh.entry(box, first, ox, oy, oz, ix, iy, iz, negative, best);
                 double t2 = BinaryBvh.entry(box, second, ox, oy, oz, ix, iy, iz, negative, best);
                 tested += 2;
-                if (t1 <= t2) {
+                // The nearer first; an any-hit walk, where both are entered, the smaller box first.
+                boolean firstFirst = anyHit && t1 != Double.POSITIVE_INFINITY && t2 != Double.POSITIVE_INFINITY
+                        ? !BinaryBvh.secondIsSmaller(meta) : t1 <= t2;
+                if (firstFirst) {
                     if (t1 != Double.POSITIVE_INFINITY) { // (both +∞ means both missed)
                         node = first;
                         if (t2 != Double.POSITIVE_INFINITY) {
