@@ -273,9 +273,9 @@ public final class Aggregate {
 
     /**
      * The work of the any-hit query of {@code ray} ({@link #intersects}), counted as
-     * {@link #traversalCost} counts it: the walk stops at the first hit it finds, so this is at
-     * most what the closest-hit query costs on a ray that misses, and usually less on one that
-     * is blocked.
+     * {@link #traversalCost} counts it: the same on a ray that hits nothing (both walks enter
+     * every box it meets), usually less on one that is blocked, where the walk stops at the
+     * first hit it finds.
      *
      * @param ray the ray in world space; its maximum distance bounds the segment
      * @return the work count, 0 for an empty aggregate

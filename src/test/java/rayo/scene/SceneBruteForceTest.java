@@ -13,6 +13,8 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
 import rayo.geometry.AABB;
 import rayo.geometry.Box;
 import rayo.geometry.CollisionData;
@@ -164,13 +166,17 @@ public class SceneBruteForceTest {
      * The any-hit query's work: on a ray that misses everything, and on a segment that ends
      * before everything, the any-hit and closest-hit walks enter the same boxes (no hit stops
      * or culls either), so they cost the same; a blocked segment walks down to a triangle.
+     * Both with the spheres' triangles in the scene's one tree (meshes placed as they are) and
+     * as instances in the tree of objects.
      */
-    @Test
-    void theOcclusionCostCountsTheAnyHitWalk() {
+    @ParameterizedTest(name = "instances: {0}")
+    @ValueSource(booleans = {false, true})
+    void theOcclusionCostCountsTheAnyHitWalk(boolean instances) {
+        Mesh sphere = TestMeshes.sphere(8, 16, 1);
         Scene.Builder builder = Scene.builder();
         for (int i = 0; i < 64; i++) {
-            builder.add(TestMeshes.sphere(8, 16, 1).withTransform(
-                    Transform.translation(new Vector3(3 * (i % 8), 3 * (i / 8), 0))));
+            Vector3 at = new Vector3(3 * (i % 8), 3 * (i / 8), 0);
+            builder.add(instances ? sphere.withTransform(Transform.translation(at)) : moved(sphere, at));
         }
         Scene scene = builder.build();
         Ray miss = new Ray(new Vector3(-5, 1.5, 0), new Vector3(1, 0, 0));
@@ -184,6 +190,34 @@ public class SceneBruteForceTest {
         assertTrue(scene.intersects(row));
         assertTrue(scene.occlusionCost(row) > scene.occlusionCost(shortSegment) + 1,
                 "a blocked segment walks down to the triangle it hits");
+        // 64 copies of one triangle: the closest hit tests them all (each could be the nearer),
+        // the any hit stops at the first.
+        int[] copies = new int[3 * 64];
+        for (int k = 0; k < copies.length; k++) {
+            copies[k] = k % 3;
+        }
+        Scene stack = Scene.builder().add(new Mesh(new double[] {0, -1, -1, 0, 2, -1, 0, -1, 2}, copies)).build();
+        Ray through = new Ray(new Vector3(-5, 0.01, 0.02), new Vector3(1, 0, 0));
+        assertTrue(stack.occlusionCost(through) + 32 < stack.traversalCost(through),
+                "any hit " + stack.occlusionCost(through) + ", closest hit " + stack.traversalCost(through));
+    }
+
+    /** A copy of {@code mesh} with its vertices moved by {@code by}: a mesh placed as it is. */
+    private static Mesh moved(Mesh mesh, Vector3 by) {
+        double[] positions = new double[3 * mesh.getVertexCount()];
+        for (int v = 0; v < mesh.getVertexCount(); v++) {
+            Vector3 p = mesh.getVertex(v).add(by);
+            positions[3 * v] = p.x();
+            positions[3 * v + 1] = p.y();
+            positions[3 * v + 2] = p.z();
+        }
+        int[] triangles = new int[3 * mesh.getTriangleCount()];
+        for (int t = 0; t < mesh.getTriangleCount(); t++) {
+            for (int c = 0; c < 3; c++) {
+                triangles[3 * t + c] = mesh.getTriangleVertex(t, c);
+            }
+        }
+        return new Mesh(positions, triangles);
     }
 
     @Test
