@@ -176,7 +176,7 @@ public class SceneBruteForceTest {
         Scene.Builder builder = Scene.builder();
         for (int i = 0; i < 64; i++) {
             Vector3 at = new Vector3(3 * (i % 8), 3 * (i / 8), 0);
-            builder.add(instances ? sphere.withTransform(Transform.translation(at)) : moved(sphere, at));
+            builder.add(instances ? sphere.withTransform(Transform.translation(at)) : baked(sphere, Transform.translation(at)));
         }
         Scene scene = builder.build();
         Ray miss = new Ray(new Vector3(-5, 1.5, 0), new Vector3(1, 0, 0));
@@ -200,24 +200,6 @@ public class SceneBruteForceTest {
         Ray through = new Ray(new Vector3(-5, 0.01, 0.02), new Vector3(1, 0, 0));
         assertTrue(stack.occlusionCost(through) + 32 < stack.traversalCost(through),
                 "any hit " + stack.occlusionCost(through) + ", closest hit " + stack.traversalCost(through));
-    }
-
-    /** A copy of {@code mesh} with its vertices moved by {@code by}: a mesh placed as it is. */
-    private static Mesh moved(Mesh mesh, Vector3 by) {
-        double[] positions = new double[3 * mesh.getVertexCount()];
-        for (int v = 0; v < mesh.getVertexCount(); v++) {
-            Vector3 p = mesh.getVertex(v).add(by);
-            positions[3 * v] = p.x();
-            positions[3 * v + 1] = p.y();
-            positions[3 * v + 2] = p.z();
-        }
-        int[] triangles = new int[3 * mesh.getTriangleCount()];
-        for (int t = 0; t < mesh.getTriangleCount(); t++) {
-            for (int c = 0; c < 3; c++) {
-                triangles[3 * t + c] = mesh.getTriangleVertex(t, c);
-            }
-        }
-        return new Mesh(positions, triangles);
     }
 
     @Test
