@@ -46,6 +46,18 @@ public final class BinaryBvh {
      */
     public static final double CULL_SCALE = 1 + 0x1p-30;
 
+    /**
+     * Half the surface area of box {@code node} of {@code bounds} (six floats a box, as
+     * {@link #bounds}): {@code dx·dy + dy·dz + dz·dx}, the measure both the build's
+     * smaller-child mark and the wide collapse's costs and slot order compare.
+     */
+    static double halfArea(float[] bounds, int node) {
+        int o = 6 * node;
+        double dx = (double) bounds[o + 3] - bounds[o], dy = (double) bounds[o + 4] - bounds[o + 1];
+        double dz = (double) bounds[o + 5] - bounds[o + 2];
+        return dx * dy + dy * dz + dz * dx;
+    }
+
     /** An inner node's {@code links[2i+1]}: {@code −1 − axis − 4s} (see the class comment). */
     static int innerMeta(int axis, boolean secondSmaller) {
         return -1 - axis - (secondSmaller ? 4 : 0);

@@ -141,16 +141,9 @@ public final class BvhBuilder {
         build(start, mid, level + 1);
         int second = build(mid, end, level + 1);
         links[2 * node] = second;
-        links[2 * node + 1] = BinaryBvh.innerMeta(axis, boundsArea(second) < boundsArea(node + 1));
+        links[2 * node + 1] = BinaryBvh.innerMeta(axis,
+                BinaryBvh.halfArea(nodeBounds, second) < BinaryBvh.halfArea(nodeBounds, node + 1));
         return node;
-    }
-
-    /** The surface area (halved) of node {@code node}'s float box. */
-    private double boundsArea(int node) {
-        int o = 6 * node;
-        double dx = (double) nodeBounds[o + 3] - nodeBounds[o], dy = (double) nodeBounds[o + 4] - nodeBounds[o + 1];
-        double dz = (double) nodeBounds[o + 5] - nodeBounds[o + 2];
-        return dx * dy + dy * dz + dz * dx;
     }
 
     /**

@@ -42,9 +42,9 @@ package rayo.geometry.accel;
  * their entry distance, but the any-hit walk pushes them in slot order and so pops the
  * smallest box first, which on shadow segments tested 6 % fewer boxes and triangles and ran
  * 1.19× as fast as the binary tree's left-to-right order (docs/benchmarks.md, stop 13).
- * The inner children of a node get consecutive
- * nodes (then each is filled in turn, depth first), so the siblings a ray enters lie side by
- * side in memory: 1.04–1.07× on incoherent and shadow rays (stop 10).
+ * The inner children of a node get consecutive nodes (then each is filled in turn, depth
+ * first), so the siblings a ray enters lie side by side in memory: 1.04–1.07× on incoherent
+ * and shadow rays (stop 10).
  *
  * <p><b>The box test</b> of child {@code c} for the ray {@code o + t·d}, {@code i = 1/d}:
  * <pre>
@@ -359,10 +359,7 @@ public final class WideBvh {
         }
 
         double area(int binaryNode) {
-            float[] b = bin.bounds;
-            int s = 6 * binaryNode;
-            double dx = (double) b[s + 3] - b[s], dy = (double) b[s + 4] - b[s + 1], dz = (double) b[s + 5] - b[s + 2];
-            return dx * dy + dy * dz + dz * dx;
+            return BinaryBvh.halfArea(bin.bounds, binaryNode);
         }
     }
 }
