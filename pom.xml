@@ -223,7 +223,10 @@
             The walks have two paths (rayo.geometry.Acceleration): the default execution runs the
             scalar binary walk, this one runs every test that reaches a BVH again with the Vector
             API module, so the vector walk meets the same brute-force, watertightness and Embree
-            checks: 8-wide where the machine has 512-bit vectors (AVX-512), 4-wide with AVX2.
+            checks: the 8-wide tree, asked for with -Drayo.vector.width=8. Native with 512-bit
+            vectors (AVX-512); on a machine with 256-bit ones (AVX2, where the library itself picks
+            the 4-wide tree) the Vector API emulates the 8-double operations lane by lane: the same
+            arithmetic, about 10 s slower here, and the 8-wide walk is still checked.
           -->
           <execution>
             <id>vector-walk</id>
@@ -241,13 +244,17 @@
               </includes>
               <systemPropertyVariables>
                 <rayo.expectVector>true</rayo.expectVector>
+                <rayo.vector.width>8</rayo.vector.width>
+                <rayo.expectWidth>8</rayo.expectWidth>
               </systemPropertyVariables>
             </configuration>
           </execution>
           <!--
             The other wide walk: the 4-wide tree (an AVX2 laptop's), asked for with
             -Drayo.vector.width=4, through the geometry and scene tests, so that both widths are
-            checked on any machine that runs the build.
+            checked on any machine that runs the build (before stop 14 the execution above took
+            the machine's own width, so an AVX2 machine checked the 4-wide walk twice and the
+            8-wide one never).
           -->
           <execution>
             <id>vector-walk-4</id>

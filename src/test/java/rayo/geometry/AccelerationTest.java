@@ -11,9 +11,10 @@ import rayo.geometry.accel.BinaryBvh;
  * The start-up check runs the walk the build asked for: surefire's default execution has no
  * {@code jdk.incubator.vector} (the scalar binary walk), its {@code vector-walk} execution
  * adds the module ({@code rayo.expectVector=true}), so every test of that execution goes
- * through the vector walk (as wide as the machine's vectors), and {@code vector-walk-4} asks
- * for the 4-wide one ({@code rayo.expectWidth=4}). Without this test a broken check would
- * silently run the same walk twice.
+ * through the vector walk, and asks for the 8-wide tree ({@code rayo.expectWidth=8}, emulated
+ * where the machine has no 512-bit vectors), and {@code vector-walk-4} for the 4-wide one
+ * ({@code rayo.expectWidth=4}). Without this test a broken check would silently run the same
+ * walk twice.
  */
 class AccelerationTest {
 
