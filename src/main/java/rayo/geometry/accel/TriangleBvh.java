@@ -50,7 +50,7 @@ public final class TriangleBvh {
 
     /** The bits of one vertex index in {@link #vertices}. */
     static final int VERTEX_BITS = 21;
-    private static final long VERTEX_MASK = (1L << VERTEX_BITS) - 1;
+    static final long VERTEX_MASK = (1L << VERTEX_BITS) - 1;
 
     private TriangleBvh(double[][] positions, int[][] triangles, int shift, BinaryBvh binary, WideBvh wide) {
         this.positions = positions;
@@ -182,6 +182,16 @@ public final class TriangleBvh {
         return tree;
     }
 
+    /** The bits of a leaf entry below its part: the triangle index ({@link #mask}). */
+    int shift() {
+        return shift;
+    }
+
+    /** {@code 2^shift − 1}: a leaf entry's triangle index. */
+    int mask() {
+        return mask;
+    }
+
     /** The tree walked: a {@link BinaryBvh}, a {@link WideBvh}, or null when no triangle can be hit. */
     public Object nodes() {
         return wide != null ? wide : binary;
@@ -259,7 +269,7 @@ public final class TriangleBvh {
                     continue;
                 }
             } else {
-                // (walkWide's leaf loop without the leaf-order copy: each walk keeps its loop inline, for the JIT.)
+                // (the wide walks' leaf loop without the leaf-order copy: each walk keeps its loop inline, for the JIT.)
                 for (int k = links[2 * node], end = k + meta; k < end; k++) {
                     int e = order[k];
                     int[] tri = tris[e >>> sh];
@@ -293,10 +303,12 @@ public final class TriangleBvh {
     }
 
     /**
-     * The wide walk: each visit tests a node's child boxes (4 or 8) as one vector operation
-     * ({@link VectorWalk#visit4}, {@link VectorWalk#visit8}), which pushes the children entered nearest on top; popping
-     * takes the nearest pending child the ray still reaches before the best hit, walks into it
-     * if it is a node and tests its triangles if it is a leaf.
+     * The wide walk. A 4-wide tree is walked by {@link VectorWalk#walk4}, which goes from each
+     * visit straight into the nearest child entered. An 8-wide tree here: each visit tests a
+     * node's eight child boxes as one vector operation ({@link VectorWalk#visit8}), which
+     * pushes the children entered nearest on top; popping takes the nearest pending child the
+     * ray still reaches before the best hit, walks into it if it is a node and tests its
+     * triangles if it is a leaf.
      */
     private double walkWide(double ox, double oy, double oz, double dx, double dy, double dz, double ix, double iy,
             double iz, double maxDistance, boolean anyHit, int[] cost, TraversalStack stacks) {
@@ -306,9 +318,13 @@ public final class TriangleBvh {
         double okx = Watertight.axis(kx, ox, oy, oz), oky = Watertight.axis(ky, ox, oy, oz);
         double okz = Watertight.axis(kz, ox, oy, oz);
         WideBvh bvh = wide;
+        if (bvh.width == 4) {
+            return VectorWalk.walk4(this, bvh, order, vertices, positions, triangles, ox, oy, oz, ix, iy, iz, kx, ky,
+                    kz, okx, oky, okz, sx, sy, sz, maxDistance, anyHit, cost, stacks);
+        }
         int nx = bvh.nearX(ix), ny = bvh.nearY(iy), nz = bvh.nearZ(iz);
         int fx = bvh.far(nx), fy = bvh.far(ny), fz = bvh.far(nz);
-        boolean eight = bvh.width == 8, sorted = !anyHit;
+        boolean sorted = !anyHit;
         int[] order = this.order;
         long[] corners = vertices;
         double[][] pos = positions;
@@ -323,11 +339,8 @@ public final class TriangleBvh {
         walk:
         while (true) {
             double cull = best * BinaryBvh.CULL_SCALE;
-            top = eight
-                    ? VectorWalk.visit8(bvh, node, ox, oy, oz, ix, iy, iz, nx, ny, nz, fx, fy, fz, cull, sorted, stack,
-                            entries, lanes, top)
-                    : VectorWalk.visit4(bvh, node, ox, oy, oz, ix, iy, iz, nx, ny, nz, fx, fy, fz, cull, sorted, stack,
-                            entries, lanes, top);
+            top = VectorWalk.visit8(bvh, node, ox, oy, oz, ix, iy, iz, nx, ny, nz, fx, fy, fz, cull, sorted, stack,
+                    entries, lanes, top);
             if (cost != null) {
                 tested += bvh.childCount(node);
             }
@@ -382,7 +395,7 @@ public final class TriangleBvh {
      * whatever order the walk met them in: the binary walk and the 4- and 8-wide walks,
      * which meet them in different orders, name the same triangle.
      */
-    private static boolean wins(double t, int entry, double best, int bestEntry) {
+    static boolean wins(double t, int entry, double best, int bestEntry) {
         return t < best || bestEntry < 0 || entry < bestEntry;
     }
 
@@ -390,7 +403,7 @@ public final class TriangleBvh {
      * The end of a walk: counts its work, and for a closest hit leaves the winner in the
      * record, with the barycentrics {@code b1, b2} the kernel gave when it found the hit.
      */
-    private double finish(double best, int bestEntry, double b1, double b2, boolean anyHit, int tested, int[] cost,
+    double finish(double best, int bestEntry, double b1, double b2, boolean anyHit, int tested, int[] cost,
             TraversalStack stacks) {
         if (cost != null) {
             cost[0] += tested;

@@ -7,9 +7,10 @@ import jdk.incubator.vector.VectorOperators;
 import jdk.incubator.vector.VectorSpecies;
 
 /**
- * One visit of a {@link WideBvh} node with its box tests as one Vector API operation
- * ({@code jdk.incubator.vector}): four doubles (256 bits, AVX2) for a 4-wide node, eight
- * (512 bits, AVX-512) for an 8-wide one. The only class of rayo that
+ * The box tests of a {@link WideBvh} node as one Vector API operation
+ * ({@code jdk.incubator.vector}): four doubles (256 bits, AVX2) for a 4-wide node, in the
+ * whole walk of a 4-wide tree ({@link #walk4}), and eight (512 bits, AVX-512) for an 8-wide
+ * one, one visit at a time ({@link #visit8}). The only class of rayo that
  * names the incubator module: it is loaded only when {@link VectorSupport#ENABLED} says the
  * module is there, so without {@code --add-modules jdk.incubator.vector} nothing of it runs
  * and the scalar binary walk is used instead.
@@ -38,8 +39,9 @@ public final class VectorWalk {
     private VectorWalk() {
     }
 
-    // visit4 and visit8 are one algorithm on two species: the Vector API compiles to vector
-    // instructions only where the species is a constant, so each width has its own method.
+    // walk4 and visit8 test boxes the same way on two species (the Vector API compiles to vector
+    // instructions only where the species is a constant, so each width has its own method); they
+    // differ in what follows the test (see walk4).
 
     /**
      * Whether this machine runs four-double vectors natively (the preferred species holds at
@@ -52,43 +54,6 @@ public final class VectorWalk {
     /** The widest tree this machine tests in one vector operation: 8 with 512-bit vectors (AVX-512), else 4. */
     static int nativeTreeWidth() {
         return DoubleVector.SPECIES_PREFERRED.vectorBitSize() >= D8.vectorBitSize() ? 8 : 4;
-    }
-
-    /**
-     * Tests the 4 child boxes of node {@code node} of {@code tree} (a 4-wide tree) and
-     * pushes the children entered on {@code stack} (with their entry distances in
-     * {@code entries}), sorted so that the nearest is on top; returns the new top.
-     * {@code lanes} is scratch of at least 4 doubles.
-     *
-     * @param nx the near x face's offset, {@link WideBvh#nearX}; likewise {@code ny}, {@code nz}
-     * @param fx the far x face's offset, {@link WideBvh#far}; likewise {@code fy}, {@code fz}
-     * @param cull the farthest entry still worth entering: the best hit so far times
-     *     {@link BinaryBvh#CULL_SCALE}
-     * @param sorted whether the children pushed must be sorted nearest on top
-     */
-    public static int visit4(WideBvh tree, int node, double ox, double oy, double oz, double ix, double iy,
-            double iz, int nx, int ny, int nz, int fx, int fy, int fz, double cull, boolean sorted, int[] stack,
-            double[] entries, double[] lanes, int top) {
-        float[] box = tree.boxes;
-        int base = 6 * 4 * node;
-        DoubleVector vox = DoubleVector.broadcast(D4, ox), voy = DoubleVector.broadcast(D4, oy);
-        DoubleVector voz = DoubleVector.broadcast(D4, oz);
-        DoubleVector vix = DoubleVector.broadcast(D4, ix), viy = DoubleVector.broadcast(D4, iy);
-        DoubleVector viz = DoubleVector.broadcast(D4, iz);
-        DoubleVector t0 = larger(larger(load4(box, base + nx).sub(vox).mul(vix),
-                load4(box, base + ny).sub(voy).mul(viy)), load4(box, base + nz).sub(voz).mul(viz));
-        DoubleVector t1 = smaller(smaller(load4(box, base + fx).sub(vox).mul(vix),
-                load4(box, base + fy).sub(voy).mul(viy)), load4(box, base + fz).sub(voz).mul(viz));
-        VectorMask<Double> entered = t0.compare(VectorOperators.LE, t1.mul(WideBvh.EXIT_SCALE))
-                .and(t0.compare(VectorOperators.LE, cull))
-                .and(t1.compare(VectorOperators.GE, 0));
-        if (!entered.anyTrue()) {
-            return top;
-        }
-        // The entries of the children entered, +∞ for the others. (Not the mask's bits: on JDK 17
-        // VectorMask.toLong is not compiled to one instruction, and boxing the mask cost half the walk.)
-        INFINITY4.blend(t0, entered).intoArray(lanes, 0);
-        return push(tree.children, 4 * node, 4, sorted, stack, entries, lanes, top);
     }
 
     /**
@@ -126,6 +91,135 @@ public final class VectorWalk {
         // VectorMask.toLong is not compiled to one instruction, and boxing the mask cost half the walk.)
         INFINITY8.blend(t0, entered).intoArray(lanes, 0);
         return push(tree.children, 8 * node, 8, sorted, stack, entries, lanes, top);
+    }
+
+    /**
+     * The whole walk of a 4-wide tree for {@link TriangleBvh#walk}: each visit tests the node's
+     * four boxes in one vector operation and goes on at once into the nearest child entered,
+     * pushing only the others; the walk pops only when a visit enters nothing or a leaf has
+     * been tested. The ray is {@code o + t·d} with {@code i = 1/d}, and
+     * {@code kx, ky, kz, okx, oky, okz, sx, sy, sz} its watertight frame ({@link Watertight}).
+     *
+     * <p>The entries are taken out of the vector lane by lane and sorted in registers (a network
+     * of five compare-exchanges, farthest first), so the next node is known without a round trip
+     * through the stack's memory: the walk of {@link #visit8} pushes every child entered and pops
+     * the nearest back, a store and a load on every visit's critical path. On an AVX2 machine
+     * (docs/benchmarks.md, stop 14) this walk was 1.13–1.15× as fast on camera rays, 1.2–1.29×
+     * on incoherent ones and 1.15–1.31× on shadow segments in one JVM. The any-hit walk goes
+     * into the last slot entered (the smallest box, {@link WideBvh}) and pushes the others in
+     * slot order, as before. The 8-wide walk was not changed: no AVX-512 machine was at hand to
+     * measure it on.
+     */
+    static double walk4(TriangleBvh mesh, WideBvh bvh, int[] order, long[] corners, double[][] pos, int[][] tris,
+            double ox, double oy, double oz, double ix, double iy, double iz, int kx, int ky, int kz, double okx,
+            double oky, double okz, double sx, double sy, double sz, double maxDistance, boolean anyHit, int[] cost,
+            TraversalStack stacks) {
+        int nx = bvh.nearX(ix), ny = bvh.nearY(iy), nz = bvh.nearZ(iz);
+        int fx = bvh.far(nx), fy = bvh.far(ny), fz = bvh.far(nz);
+        int sh = mesh.shift(), m = mesh.mask();
+        float[] box = bvh.boxes;
+        int[] kids = bvh.children;
+        int[] stack = stacks.triangles;
+        double[] entries = stacks.triangleEntries;
+        double[] found = anyHit ? null : stacks.foundBary;
+        DoubleVector vox = DoubleVector.broadcast(D4, ox), voy = DoubleVector.broadcast(D4, oy);
+        DoubleVector voz = DoubleVector.broadcast(D4, oz);
+        DoubleVector vix = DoubleVector.broadcast(D4, ix), viy = DoubleVector.broadcast(D4, iy);
+        DoubleVector viz = DoubleVector.broadcast(D4, iz);
+        double best = maxDistance, b1 = 0, b2 = 0;
+        double cull = best * BinaryBvh.CULL_SCALE;
+        int bestEntry = -1, tested = 0, top = 0, child = 0;
+        walk:
+        while (true) {
+            if (child >= 0) {
+                int node = child, base = 6 * 4 * node, first = 4 * node;
+                DoubleVector t0 = larger(larger(load4(box, base + nx).sub(vox).mul(vix),
+                        load4(box, base + ny).sub(voy).mul(viy)), load4(box, base + nz).sub(voz).mul(viz));
+                DoubleVector t1 = smaller(smaller(load4(box, base + fx).sub(vox).mul(vix),
+                        load4(box, base + fy).sub(voy).mul(viy)), load4(box, base + fz).sub(voz).mul(viz));
+                VectorMask<Double> entered = t0.compare(VectorOperators.LE, t1.mul(WideBvh.EXIT_SCALE))
+                        .and(t0.compare(VectorOperators.LE, cull))
+                        .and(t1.compare(VectorOperators.GE, 0));
+                if (cost != null) {
+                    tested += bvh.childCount(node);
+                }
+                if (entered.anyTrue()) {
+                    DoubleVector entry = INFINITY4.blend(t0, entered);
+                    double e0 = entry.lane(0), e1 = entry.lane(1), e2 = entry.lane(2), e3 = entry.lane(3);
+                    int k0 = kids[first], k1 = kids[first + 1], k2 = kids[first + 2], k3 = kids[first + 3];
+                    if (!anyHit) {
+                        // Farthest first (a network of five compare-exchanges): the nearest ends in lane 3.
+                        double t;
+                        int k;
+                        if (e0 < e1) { t = e0; e0 = e1; e1 = t; k = k0; k0 = k1; k1 = k; }
+                        if (e2 < e3) { t = e2; e2 = e3; e3 = t; k = k2; k2 = k3; k3 = k; }
+                        if (e0 < e2) { t = e0; e0 = e2; e2 = t; k = k0; k0 = k2; k2 = k; }
+                        if (e1 < e3) { t = e1; e1 = e3; e3 = t; k = k1; k1 = k3; k3 = k; }
+                        if (e1 < e2) { t = e1; e1 = e2; e2 = t; k = k1; k1 = k2; k2 = k; }
+                    } else {
+                        // Slot order (the smallest box last), the entered ones moved to the end.
+                        if (e3 == Double.POSITIVE_INFINITY) { e3 = e2; k3 = k2; e2 = Double.POSITIVE_INFINITY; }
+                        if (e3 == Double.POSITIVE_INFINITY) { e3 = e1; k3 = k1; e1 = Double.POSITIVE_INFINITY; }
+                        if (e3 == Double.POSITIVE_INFINITY) { e3 = e0; k3 = k0; e0 = Double.POSITIVE_INFINITY; }
+                    }
+                    top = push(k0, e0, stack, entries, top);
+                    top = push(k1, e1, stack, entries, top);
+                    top = push(k2, e2, stack, entries, top);
+                    child = k3; // lane 3 is entered: the nearest (or, any hit, the last entered slot)
+                    continue;
+                }
+            } else {
+                for (int k = WideBvh.leafFirst(child), end = k + WideBvh.leafCount(child); k < end; k++) {
+                    int e = order[k], a, b, c;
+                    if (corners != null) {
+                        long v = corners[k];
+                        a = 3 * (int) (v & TriangleBvh.VERTEX_MASK);
+                        b = 3 * (int) (v >>> TriangleBvh.VERTEX_BITS & TriangleBvh.VERTEX_MASK);
+                        c = 3 * (int) (v >>> 2 * TriangleBvh.VERTEX_BITS);
+                    } else {
+                        int[] tri = tris[e >>> sh];
+                        int i = 3 * (e & m);
+                        a = 3 * tri[i];
+                        b = 3 * tri[i + 1];
+                        c = 3 * tri[i + 2];
+                    }
+                    tested++;
+                    double t = Watertight.intersect(pos[e >>> sh], a, b, c, kx, ky, kz, okx, oky, okz, sx, sy, sz,
+                            best, found);
+                    if (t != Double.POSITIVE_INFINITY && TriangleBvh.wins(t, e, best, bestEntry)) {
+                        best = t;
+                        bestEntry = e;
+                        if (anyHit) {
+                            break walk;
+                        }
+                        cull = best * BinaryBvh.CULL_SCALE;
+                        b1 = found[0];
+                        b2 = found[1];
+                    }
+                }
+            }
+            // Pop the nearest pending child the ray still reaches before the best hit.
+            while (true) {
+                if (top == 0) {
+                    break walk;
+                }
+                top--;
+                if (entries[top] <= cull) {
+                    child = stack[top];
+                    break;
+                }
+            }
+        }
+        return mesh.finish(best, bestEntry, b1, b2, anyHit, tested, cost, stacks);
+    }
+
+    /** Pushes {@code child} with its entry distance if it was entered ({@code entry} finite); returns the new top. */
+    private static int push(int child, double entry, int[] stack, double[] entries, int top) {
+        if (entry != Double.POSITIVE_INFINITY) {
+            stack[top] = child;
+            entries[top++] = entry;
+        }
+        return top;
     }
 
     /**
