@@ -6,7 +6,8 @@ their ratios to Embree's, from the output folder it wrote.
 
 Ratios are to Embree's first run, the second run's in brackets. Rows: camera and incoherent
 rays (intersect against rtcIntersect1, hitDistance), shadow segments (intersects against
-rtcOccluded1). Columns: JDK 17 and 25 with the vector walk, JDK 17 with the scalar walk.
+rtcOccluded1). Columns: JDK 17 and 25 with the vector walk, JDK 17 with the scalar walk; the
+2T ÷ 1T column is RayBench's paired speed-up (back-to-back pairs of passes) where it printed one.
 """
 import re
 import sys
@@ -39,12 +40,13 @@ def embree(path):
 
 
 def rayo(path):
-    """{(set, query): (1T, 2T ÷ 1T)}."""
+    """{(set, query): (1T, 2T ÷ 1T)}: the paired passes' median speed-up where the output has it."""
     rates = {}
     for current, line in lines_by_set(path):
         m = re.match(r"\s+(\w+)\s+1T\s+([\d.]+) Mrays/s.*\|\s*\d+T\s+([\d.]+) Mrays/s \(([\d.]+)x\)", line)
         if m:
-            rates[(current, m.group(1))] = (float(m.group(2)), float(m.group(4)))
+            paired = re.search(r"paired ([\d.]+)x", line)
+            rates[(current, m.group(1))] = (float(m.group(2)), float((paired or m).group(1 if paired else 4)))
     return rates
 
 

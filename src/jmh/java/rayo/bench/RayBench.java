@@ -24,13 +24,15 @@ import rayo.scene.Scene;
  * threads), and writes result files in raybench's format for {@code compare_results.py}.
  *
  * <pre>
- * java -cp target/benchmarks.jar rayo.bench.RayBench [--reps N] [--warmup N] [--threads N]
+ * java -cp target/benchmarks.jar rayo.bench.RayBench [--reps N] [--warmup N] [--threads N] [--pairs N]
  *      [--result-dir DIR] [--query intersect|hitDistance|intersects] [--cost] SCENE.obj RAYS.rays...
  * </pre>
  *
  * For each ray file it times {@code intersect} (the full {@link CollisionData}),
  * {@code hitDistance} and {@code intersects} (any hit), on one thread and on
- * {@code --threads} threads (each thread takes every k-th block of 256 rays), and writes
+ * {@code --threads} threads (each thread takes every k-th block of 256 rays), then the speed-up
+ * again from {@code --pairs} back-to-back pairs of passes ({@code paired}: the median and range
+ * of the pairs' ratios, which a shared machine's drift disturbs less), and writes
  * {@code NAME.rayo.result} (closest hit: t, object, triangle) beside the rays or in the result
  * folder ({@code --query} times that query alone and writes no result). With {@code --cost} it only reports the work per ray ({@link Scene#traversalCost}:
  * boxes and primitives tested), which the machine's load does not change. Rays are built once, before timing, as a renderer holds its rays.
@@ -44,7 +46,7 @@ public final class RayBench {
 
     /** Runs the benchmark; see the class comment for the arguments. */
     public static void main(String[] args) throws Exception {
-        int reps = 5, warmup = 3, threads = 2;
+        int reps = 5, warmup = 3, threads = 2, pairs = 9;
         boolean costOnly = false;
         String only = null;
         Path resultDir = null;
@@ -52,6 +54,7 @@ public final class RayBench {
         for (int i = 0; i < args.length; i++) {
             switch (args[i]) {
                 case "--reps" -> reps = Integer.parseInt(args[++i]);
+                case "--pairs" -> pairs = Integer.parseInt(args[++i]);
                 case "--warmup" -> warmup = Integer.parseInt(args[++i]);
                 case "--threads" -> threads = Integer.parseInt(args[++i]);
                 case "--result-dir" -> resultDir = Path.of(args[++i]);
@@ -61,7 +64,8 @@ public final class RayBench {
             }
         }
         if (files.size() < 2) {
-            System.err.println("usage: RayBench [--reps N] [--warmup N] [--threads N] [--result-dir DIR] SCENE.obj RAYS...");
+            System.err.println("usage: RayBench [--reps N] [--warmup N] [--threads N] [--pairs N] [--result-dir DIR]"
+                    + " SCENE.obj RAYS...");
             System.exit(2);
         }
         long t0 = System.nanoTime();
@@ -95,8 +99,10 @@ public final class RayBench {
                 double one = rate(scene, rays, query, 1, warmup, reps, t, object, triangle);
                 double cpu = lastCpuRate;
                 double two = rate(scene, rays, query, threads, Math.max(1, warmup / 2), reps, t, object, triangle);
-                System.out.printf(Locale.ROOT, "  %-12s 1T %6.2f Mrays/s (CPU time %6.2f) | %dT %6.2f Mrays/s (%.2fx)%n",
-                        query.label, one / 1e6, cpu / 1e6, threads, two / 1e6, two / one);
+                double[] paired = pairedScaling(scene, rays, query, threads, pairs, t);
+                System.out.printf(Locale.ROOT, "  %-12s 1T %6.2f Mrays/s (CPU time %6.2f) | %dT %6.2f Mrays/s (%.2fx)"
+                        + " | paired %.2fx (%.2f .. %.2f)%n", query.label, one / 1e6, cpu / 1e6, threads, two / 1e6,
+                        two / one, paired[0], paired[1], paired[2]);
             }
             if (only != null) {
                 continue;
@@ -170,6 +176,42 @@ public final class RayBench {
             lastCpuRate = rays.length / cpuSeconds[reps / 2];
         }
         return rays.length / seconds[reps / 2];
+    }
+
+    /**
+     * The {@code threads}-thread speed-up measured in {@code pairs} back-to-back pairs of passes
+     * (one thread, then {@code threads}), each pair's ratio of times taken on its own: the median
+     * and the range of those ratios. The two rates above are medians of passes seconds or
+     * minutes apart, and on a shared machine whose speed drifts between them their quotient
+     * moved from 1.2× to 2.5× between runs (stop 14); a pair's two passes see nearly the same
+     * machine.
+     */
+    private static double[] pairedScaling(Scene scene, Ray[] rays, Query query, int threads, int pairs, double[] t)
+            throws InterruptedException {
+        double[] ratio = new double[pairs];
+        for (int p = 0; p < pairs; p++) {
+            long start = System.nanoTime();
+            long sum = cast(scene, rays, query, 0, 1, t);
+            long one = System.nanoTime() - start;
+            AtomicLong sink = new AtomicLong(sum);
+            Thread[] workers = new Thread[threads];
+            start = System.nanoTime();
+            for (int k = 0; k < threads; k++) {
+                int first = k, step = threads;
+                workers[k] = new Thread(() -> sink.addAndGet(cast(scene, rays, query, first, step, t)));
+                workers[k].start();
+            }
+            for (Thread worker : workers) {
+                worker.join();
+            }
+            long many = System.nanoTime() - start;
+            if (sink.get() == Long.MIN_VALUE) {
+                System.out.print("");
+            }
+            ratio[p] = (double) one / many;
+        }
+        Arrays.sort(ratio);
+        return new double[] {ratio[pairs / 2], ratio[0], ratio[pairs - 1]};
     }
 
     /** Casts blocks {@code first, first + step, ...} of 256 rays; returns a checksum so nothing is dead code. */
