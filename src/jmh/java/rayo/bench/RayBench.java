@@ -150,15 +150,7 @@ public final class RayBench {
             if (threads == 1) {
                 sink.addAndGet(cast(scene, rays, query, 0, 1, t));
             } else {
-                Thread[] workers = new Thread[threads];
-                for (int k = 0; k < threads; k++) {
-                    int first = k, step = threads;
-                    workers[k] = new Thread(() -> sink.addAndGet(cast(scene, rays, query, first, step, t)));
-                    workers[k].start();
-                }
-                for (Thread worker : workers) {
-                    worker.join();
-                }
+                castOnThreads(scene, rays, query, threads, t, sink);
             }
             long elapsed = System.nanoTime() - start;
             long cpuElapsed = bean.getCurrentThreadCpuTime() - cpuStart;
@@ -194,16 +186,8 @@ public final class RayBench {
             long sum = cast(scene, rays, query, 0, 1, t);
             long one = System.nanoTime() - start;
             AtomicLong sink = new AtomicLong(sum);
-            Thread[] workers = new Thread[threads];
             start = System.nanoTime();
-            for (int k = 0; k < threads; k++) {
-                int first = k, step = threads;
-                workers[k] = new Thread(() -> sink.addAndGet(cast(scene, rays, query, first, step, t)));
-                workers[k].start();
-            }
-            for (Thread worker : workers) {
-                worker.join();
-            }
+            castOnThreads(scene, rays, query, threads, t, sink);
             long many = System.nanoTime() - start;
             if (sink.get() == Long.MIN_VALUE) {
                 System.out.print("");
@@ -212,6 +196,20 @@ public final class RayBench {
         }
         Arrays.sort(ratio);
         return new double[] {ratio[pairs / 2], ratio[0], ratio[pairs - 1]};
+    }
+
+    /** Casts all the rays on {@code threads} new threads, thread {@code k} taking blocks {@code k, k + threads, ...}; adds their checksums to {@code sink}. */
+    private static void castOnThreads(Scene scene, Ray[] rays, Query query, int threads, double[] t, AtomicLong sink)
+            throws InterruptedException {
+        Thread[] workers = new Thread[threads];
+        for (int k = 0; k < threads; k++) {
+            int first = k;
+            workers[k] = new Thread(() -> sink.addAndGet(cast(scene, rays, query, first, threads, t)));
+            workers[k].start();
+        }
+        for (Thread worker : workers) {
+            worker.join();
+        }
     }
 
     /** Casts blocks {@code first, first + step, ...} of 256 rays; returns a checksum so nothing is dead code. */
