@@ -77,7 +77,10 @@ public final class Watertight {
         double e0 = bx * cy - by * cx;
         double e1 = cx * ay - cy * ax;
         double e2 = ax * by - ay * bx;
-        if ((e0 < 0 || e1 < 0 || e2 < 0) && (e0 > 0 || e1 > 0 || e2 > 0)) {
+        // | and &, not || and &&: one branch on the outcome instead of up to six on the signs of the
+        // edge functions, which vary from one missed triangle to the next (1.08–1.11× on camera
+        // rays, 1.1–1.2× on shadow segments: docs/benchmarks.md, stop 15).
+        if ((e0 < 0 | e1 < 0 | e2 < 0) & (e0 > 0 | e1 > 0 | e2 > 0)) {
             return Double.POSITIVE_INFINITY;
         }
         double det = e0 + e1 + e2;
