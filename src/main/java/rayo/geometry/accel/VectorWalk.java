@@ -169,7 +169,7 @@ public final class VectorWalk {
                     continue;
                 }
             } else {
-                // (TriangleBvh's 8-wide leaf loop: each walk keeps its loop inline, for the JIT.)
+                // The same leaf loop as TriangleBvh's 8-wide walk: each walk keeps its own copy inline, for the JIT.
                 for (int k = WideBvh.leafFirst(child), end = k + WideBvh.leafCount(child); k < end; k++) {
                     int e = order[k], a, b, c;
                     if (corners != null) {

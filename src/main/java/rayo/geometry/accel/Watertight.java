@@ -77,10 +77,7 @@ public final class Watertight {
         double e0 = bx * cy - by * cx;
         double e1 = cx * ay - cy * ax;
         double e2 = ax * by - ay * bx;
-        // | and &, not || and &&: one branch on the outcome instead of up to six on the signs of the
-        // edge functions, which vary from one missed triangle to the next (1.08–1.11× on camera
-        // rays, 1.1–1.2× on shadow segments: docs/benchmarks.md, stop 15).
-        if ((e0 < 0 | e1 < 0 | e2 < 0) & (e0 > 0 | e1 > 0 | e2 > 0)) {
+        if (mixedSigns(e0, e1, e2)) {
             return Double.POSITIVE_INFINITY;
         }
         double det = e0 + e1 + e2;
@@ -128,7 +125,7 @@ public final class Watertight {
         cx = Math.scalb(cx, k); cy = Math.scalb(cy, k);
         double zA = Math.scalb(az * sz, k), zB = Math.scalb(bz * sz, k), zC = Math.scalb(cz * sz, k);
         double e0 = bx * cy - by * cx, e1 = cx * ay - cy * ax, e2 = ax * by - ay * bx;
-        if ((e0 < 0 || e1 < 0 || e2 < 0) && (e0 > 0 || e1 > 0 || e2 > 0)) {
+        if (mixedSigns(e0, e1, e2)) {
             return Double.POSITIVE_INFINITY;
         }
         double det = e0 + e1 + e2;
@@ -145,6 +142,17 @@ public final class Watertight {
             bary[1] = e2 * inv;
         }
         return t;
+    }
+
+    /**
+     * Whether the edge functions have strictly opposite signs, some {@code < 0} and some
+     * {@code > 0}: the ray passes outside the triangle (a zero is on an edge, so inside).
+     * Written with {@code |} and {@code &}, not {@code ||} and {@code &&}: one branch on the
+     * outcome instead of up to six on the signs, which vary from one missed triangle to the next
+     * (1.08–1.11× on camera rays, 1.1–1.2× on shadow segments: docs/benchmarks.md, stop 15).
+     */
+    private static boolean mixedSigns(double e0, double e1, double e2) {
+        return (e0 < 0 | e1 < 0 | e2 < 0) & (e0 > 0 | e1 > 0 | e2 > 0);
     }
 
     private static double maxAbs(double a, double b, double c, double d, double e, double f) {
