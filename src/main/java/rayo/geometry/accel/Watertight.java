@@ -45,14 +45,26 @@ public final class Watertight {
     /**
      * {@link #intersect(double[], int, int, int, int, int, int, double, double, double, double, double, double,
      * double, double[])} for the ray {@code o + t·d} given plainly: the per-ray frame is set up
-     * here (for one triangle; a mesh walk sets it up once per ray).
+     * here (for one triangle; a mesh walk sets it up once per ray), as one copy of the kernel
+     * for each {@code k_z}, so that the permuted axes are constants and their components are
+     * picked without a branch each (misses 1.15–1.2× faster, hits 1.03–1.07×: docs/benchmarks.md, stop 16).
      */
     public static double intersect(double[] p, int a, int b, int c, double ox, double oy, double oz, double dx,
             double dy, double dz, double maxDistance, double[] bary) {
-        int kz = axisZ(dx, dy, dz), kx = kz == 2 ? 0 : kz + 1, ky = kx == 2 ? 0 : kx + 1;
-        double sz = 1 / axis(kz, dx, dy, dz);
-        return intersect(p, a, b, c, kx, ky, kz, axis(kx, ox, oy, oz), axis(ky, ox, oy, oz), axis(kz, ox, oy, oz),
-                -axis(kx, dx, dy, dz) * sz, -axis(ky, dx, dy, dz) * sz, sz, maxDistance, bary);
+        switch (axisZ(dx, dy, dz)) {
+            case 0: {
+                double sz = 1 / dx;
+                return intersect(p, a, b, c, 1, 2, 0, oy, oz, ox, -dy * sz, -dz * sz, sz, maxDistance, bary);
+            }
+            case 1: {
+                double sz = 1 / dy;
+                return intersect(p, a, b, c, 2, 0, 1, oz, ox, oy, -dz * sz, -dx * sz, sz, maxDistance, bary);
+            }
+            default: {
+                double sz = 1 / dz;
+                return intersect(p, a, b, c, 0, 1, 2, ox, oy, oz, -dx * sz, -dy * sz, sz, maxDistance, bary);
+            }
+        }
     }
 
     /** Component {@code k} of {@code (x, y, z)}. */
