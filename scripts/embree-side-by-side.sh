@@ -20,7 +20,9 @@ VECTOR="--add-modules jdk.incubator.vector"
 # the kernel's first-touch page faults on every new page, which halved intersect's rate (it
 # allocates its CollisionData) on incoherent rays in some runs of stop 12.
 HEAP="-Xms8g -Xmx8g -XX:+AlwaysPreTouch"
-java $VECTOR $HEAP -cp target/benchmarks.jar rayo.bench.RayBench scenes/lecture/lecture.obj $SETS | tee "$OUT/rayo-jdk17.txt"
+# --embree: after each set's own passes, interleaved pairs with Embree (rayo.bench.EmbreePairs).
+PAIRS="--embree $RAYBENCH/build/embree_ref"
+java $VECTOR $HEAP -cp target/benchmarks.jar rayo.bench.RayBench $PAIRS scenes/lecture/lecture.obj $SETS | tee "$OUT/rayo-jdk17.txt"
 for s in primary random; do
     python3 "$RAYBENCH/compare_results.py" "$OUT/rays/lecture.$s.embree.result" "$OUT/rays/lecture.$s.rayo.result" \
         --rays "$OUT/rays/lecture.$s.rays" | tee "$OUT/compare-$s.txt"
@@ -28,7 +30,8 @@ done
 python3 "$RAYBENCH/compare_results.py" "$OUT/rays/lecture.shadow.embree.result" "$OUT/rays/lecture.shadow.rayo.result" \
     --occlusion | tee "$OUT/compare-shadow.txt"
 if [ -x "$JDK25" ]; then
-    "$JDK25" $VECTOR $HEAP -cp target/benchmarks.jar rayo.bench.RayBench scenes/lecture/lecture.obj $SETS | tee "$OUT/rayo-jdk25.txt"
+    "$JDK25" $VECTOR $HEAP -cp target/benchmarks.jar rayo.bench.RayBench $PAIRS scenes/lecture/lecture.obj $SETS \
+        | tee "$OUT/rayo-jdk25.txt"
 fi
 # What runs without the flag: the binary tree and scalar box tests (results checked too).
 mkdir -p "$OUT/scalar"

@@ -8,6 +8,7 @@ Ratios are to Embree's first run, the second run's in brackets. Rows: camera and
 rays (intersect against rtcIntersect1, hitDistance), shadow segments (intersects against
 rtcOccluded1). Columns: JDK 17 and 25 with the vector walk, JDK 17 with the scalar walk; the
 2T ÷ 1T column is RayBench's paired speed-up (back-to-back pairs of passes) where it printed one.
+A second table gives RayBench's interleaved pairs with Embree (--embree) where it ran them.
 """
 import re
 import sys
@@ -50,6 +51,17 @@ def rayo(path):
     return rates
 
 
+def interleaved(path):
+    """{set: (pairs, {label: (median, low, high)})} from RayBench's --embree summary lines."""
+    found = {}
+    for current, line in lines_by_set(path):
+        m = re.match(r"\s+vs Embree, (\d+) interleaved pairs: (.*)", line)
+        if m:
+            parts = re.findall(r"(\w+/\w+) ([\d.]+) \(([\d.]+) \.\. ([\d.]+)\)", m.group(2))
+            found[current] = (int(m.group(1)), {p[0]: tuple(float(x) for x in p[1:]) for p in parts})
+    return found
+
+
 def main(out):
     out = Path(out)
     e1, b1 = embree(out / "embree-1.txt")
@@ -76,6 +88,28 @@ def main(out):
         print(line)
     print()
     print(f"Embree HIGH build, one thread: {b1:.0f} ms and {b2:.0f} ms.")
+    paired = [(name, interleaved(p)) for name, p in [("JDK 17, vector", out / "rayo-jdk17.txt"),
+                                                     ("JDK 25, vector", out / "rayo-jdk25.txt")] if p.exists()]
+    paired = [(name, found) for name, found in paired if found]
+    if paired:
+        print()
+        print("Interleaved pairs with Embree (RayBench --embree): the median ratio of the pairs (range).")
+        print()
+        print("| Set and query | " + " | ".join(f"rayo {name} ÷ Embree" for name, _ in paired) + " |")
+        print("|---|" + "---:|" * len(paired))
+        wanted = [("primary", "hitDistance/intersect1"), ("primary", "intersect/intersect1"),
+                  ("random", "hitDistance/intersect1"), ("random", "intersect/intersect1"),
+                  ("shadow", "intersects/occluded1")]
+        for s, label in wanted:
+            query, ref = label.split("/")
+            line = f"| {SETS[s]}, `{query}` vs `rtc{ref[0].upper()}{ref[1:]}` |"
+            for _, found in paired:
+                if s in found and label in found[s][1]:
+                    med, low, high = found[s][1][label]
+                    line += f" {med:.2f} ({low:.2f}–{high:.2f}), {found[s][0]} pairs |"
+                else:
+                    line += " |"
+            print(line)
 
 
 if __name__ == "__main__":

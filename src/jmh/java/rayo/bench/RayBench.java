@@ -25,7 +25,8 @@ import rayo.scene.Scene;
  *
  * <pre>
  * java -cp target/benchmarks.jar rayo.bench.RayBench [--reps N] [--warmup N] [--threads N] [--pairs N]
- *      [--result-dir DIR] [--query intersect|hitDistance|intersects] [--cost] SCENE.obj RAYS.rays...
+ *      [--result-dir DIR] [--query intersect|hitDistance|intersects] [--cost]
+ *      [--embree PATH/embree_ref [--embree-pairs N]] SCENE.obj RAYS.rays...
  * </pre>
  *
  * For each ray file it times {@code intersect} (the full {@link CollisionData}),
@@ -36,6 +37,9 @@ import rayo.scene.Scene;
  * {@code NAME.rayo.result} (closest hit: t, object, triangle) beside the rays or in the result
  * folder ({@code --query} times that query alone and writes no result). With {@code --cost} it only reports the work per ray ({@link Scene#traversalCost}:
  * boxes and primitives tested), which the machine's load does not change. Rays are built once, before timing, as a renderer holds its rays.
+ *
+ * <p>With {@code --embree}, each ray file is also timed against Embree in interleaved pairs
+ * ({@link EmbreePairs}): the ratio to Embree from passes seconds apart, not minutes.
  */
 public final class RayBench {
 
@@ -46,7 +50,8 @@ public final class RayBench {
 
     /** Runs the benchmark; see the class comment for the arguments. */
     public static void main(String[] args) throws Exception {
-        int reps = 5, warmup = 3, threads = 2, pairs = 9;
+        int reps = 5, warmup = 3, threads = 2, pairs = 9, embreePairs = 9;
+        Path embree = null;
         boolean costOnly = false;
         String only = null;
         Path resultDir = null;
@@ -60,12 +65,14 @@ public final class RayBench {
                 case "--result-dir" -> resultDir = Path.of(args[++i]);
                 case "--cost" -> costOnly = true;
                 case "--query" -> only = args[++i];
+                case "--embree" -> embree = Path.of(args[++i]);
+                case "--embree-pairs" -> embreePairs = Integer.parseInt(args[++i]);
                 default -> files.add(args[i]);
             }
         }
         if (files.size() < 2) {
             System.err.println("usage: RayBench [--reps N] [--warmup N] [--threads N] [--pairs N] [--result-dir DIR]"
-                    + " SCENE.obj RAYS...");
+                    + " [--query Q] [--cost] [--embree PATH [--embree-pairs N]] SCENE.obj RAYS...");
             System.exit(2);
         }
         long t0 = System.nanoTime();
@@ -104,6 +111,10 @@ public final class RayBench {
                         + " | paired %.2fx (%.2f .. %.2f)%n", query.label, one / 1e6, cpu / 1e6, threads, two / 1e6,
                         two / one, paired[0], paired[1], paired[2]);
             }
+            if (embree != null) {
+                EmbreePairs.run(embree, Path.of(files.get(0)), path, embreePairs,
+                        query -> rate(scene, rays, query, 1, 1, 1, t, object, triangle));
+            }
             if (only != null) {
                 continue;
             }
@@ -121,7 +132,7 @@ public final class RayBench {
         }
     }
 
-    private enum Query {
+    enum Query {
         INTERSECT("intersect"), HIT_DISTANCE("hitDistance"), INTERSECTS("intersects");
 
         final String label;
