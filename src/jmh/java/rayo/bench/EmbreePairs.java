@@ -17,10 +17,10 @@ import java.util.regex.Pattern;
  * (docs/benchmarks.md, stop 15), so one rayo figure gave ratios from 0.40 to 0.75 against
  * them. Here each pair is one run of {@code embree_ref} on one ray file (a fresh process: its
  * builds, then a warm-up and one timed pass of {@code rtcIntersect1} and of
- * {@code rtcOccluded1}) and, seconds apart, the same for each of rayo's queries in this JVM
- * (compiled by the passes before; the warm-up pass brings the tree back into the caches); Embree goes first in even pairs and rayo in odd ones, so that a steady
- * drift favours neither. Each pair's ratios are taken on their own, and the median and range
- * over the pairs are printed.
+ * {@code rtcOccluded1}) and, seconds apart, a warm-up and one timed pass of each of rayo's
+ * queries in this JVM (already compiled by the passes before). Embree goes first in the
+ * first, third, … pair and rayo in the others, so that a steady drift favours neither. Each
+ * pair's ratios are taken on their own, and the median and range over the pairs are printed.
  */
 final class EmbreePairs {
 
