@@ -47,7 +47,7 @@ public final class Watertight {
      * double, double[])} for the ray {@code o + t·d} given plainly: the per-ray frame is set up
      * here (for one triangle; a mesh walk sets it up once per ray), as one copy of the kernel
      * for each {@code k_z}, so that the permuted axes are constants and their components are
-     * picked without a branch each (misses 1.15–1.2× faster, hits 1.03–1.07×: docs/benchmarks.md, stop 16).
+     * picked without a branch each (misses 1.2× faster, hits 1.06–1.07×: docs/benchmarks.md, stop 16).
      */
     public static double intersect(double[] p, int a, int b, int c, double ox, double oy, double oz, double dx,
             double dy, double dz, double maxDistance, double[] bary) {
