@@ -58,15 +58,15 @@ public final class RayBench {
         List<String> files = new ArrayList<>();
         for (int i = 0; i < args.length; i++) {
             switch (args[i]) {
-                case "--reps" -> reps = Integer.parseInt(args[++i]);
-                case "--pairs" -> pairs = Integer.parseInt(args[++i]);
-                case "--warmup" -> warmup = Integer.parseInt(args[++i]);
-                case "--threads" -> threads = Integer.parseInt(args[++i]);
-                case "--result-dir" -> resultDir = Path.of(args[++i]);
+                case "--reps" -> reps = count(args, ++i, 1);
+                case "--pairs" -> pairs = count(args, ++i, 1);
+                case "--warmup" -> warmup = count(args, ++i, 0);
+                case "--threads" -> threads = count(args, ++i, 1);
+                case "--result-dir" -> resultDir = Path.of(value(args, ++i));
                 case "--cost" -> costOnly = true;
-                case "--query" -> only = args[++i];
-                case "--embree" -> embree = Path.of(args[++i]);
-                case "--embree-pairs" -> embreePairs = Integer.parseInt(args[++i]);
+                case "--query" -> only = value(args, ++i);
+                case "--embree" -> embree = Path.of(value(args, ++i));
+                case "--embree-pairs" -> embreePairs = count(args, ++i, 1);
                 default -> files.add(args[i]);
             }
         }
@@ -74,6 +74,14 @@ public final class RayBench {
             System.err.println("usage: RayBench [--reps N] [--warmup N] [--threads N] [--pairs N] [--result-dir DIR]"
                     + " [--query Q] [--cost] [--embree PATH [--embree-pairs N]] SCENE.obj RAYS...");
             System.exit(2);
+        }
+        String wanted = only;
+        if (wanted != null && Arrays.stream(Query.values()).noneMatch(q -> q.label.equals(wanted))) {
+            throw new IllegalArgumentException("--query must be intersect, hitDistance or intersects, not " + wanted);
+        }
+        if (embree != null && !Files.isExecutable(embree)) {
+            throw new IllegalArgumentException("--embree " + embree + ": not an executable file (build it with"
+                    + " ../shared/tools/raybench/build.sh)");
         }
         long t0 = System.nanoTime();
         Scene scene = Scene.load(Path.of(files.get(0)));
@@ -130,6 +138,29 @@ public final class RayBench {
             writeResults(out, t, object, triangle);
             System.out.println("  wrote " + out);
         }
+    }
+
+    /** The value after option {@code args[i − 1]}. */
+    private static String value(String[] args, int i) {
+        if (i >= args.length) {
+            throw new IllegalArgumentException(args[i - 1] + " needs a value");
+        }
+        return args[i];
+    }
+
+    /** The whole number of at least {@code min} after option {@code args[i − 1]}. */
+    private static int count(String[] args, int i, int min) {
+        String text = value(args, i);
+        try {
+            int n = Integer.parseInt(text);
+            if (n >= min) {
+                return n;
+            }
+        } catch (NumberFormatException e) {
+            // reported below, with the option's name
+        }
+        throw new IllegalArgumentException(args[i - 1] + " needs a whole number of at least " + min + ", not '" + text
+                + "'");
     }
 
     enum Query {
