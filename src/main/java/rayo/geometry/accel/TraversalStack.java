@@ -44,7 +44,7 @@ public final class TraversalStack {
     /** The walk inside a mesh: their entry distances. */
     public final double[] triangleEntries = new double[WIDE_SIZE];
 
-    /** Scratch for the entry distances of one {@link VectorWalk#visit8}. */
+    /** Scratch for the entry distances of one visit of {@link VectorWalk#walk8}. */
     public final double[] lanes = new double[WideBvh.MAX_WIDTH];
 
     /** The winner record of the last walk over objects: the index of the object hit. */

@@ -303,12 +303,9 @@ public final class TriangleBvh {
     }
 
     /**
-     * The wide walk. A 4-wide tree is walked by {@link VectorWalk#walk4}, which goes from each
-     * visit straight into the nearest child entered. An 8-wide tree here: each visit tests a
-     * node's eight child boxes as one vector operation ({@link VectorWalk#visit8}), which
-     * pushes the children entered nearest on top; popping takes the nearest pending child the
-     * ray still reaches before the best hit, walks into it if it is a node and tests its
-     * triangles if it is a leaf.
+     * The wide walk: the ray's watertight frame set up once, then the whole walk in
+     * {@link VectorWalk#walk4} or {@link VectorWalk#walk8}, which test a node's child boxes in
+     * one vector operation and go from each visit straight into the nearest child entered.
      */
     private double walkWide(double ox, double oy, double oz, double dx, double dy, double dz, double ix, double iy,
             double iz, double maxDistance, boolean anyHit, int[] cost, TraversalStack stacks) {
@@ -322,69 +319,8 @@ public final class TriangleBvh {
             return VectorWalk.walk4(this, bvh, order, vertices, positions, triangles, ox, oy, oz, ix, iy, iz, kx, ky,
                     kz, okx, oky, okz, sx, sy, sz, maxDistance, anyHit, cost, stacks);
         }
-        int nx = bvh.nearX(ix), ny = bvh.nearY(iy), nz = bvh.nearZ(iz);
-        int fx = bvh.far(nx), fy = bvh.far(ny), fz = bvh.far(nz);
-        boolean sorted = !anyHit;
-        int[] order = this.order;
-        long[] corners = vertices;
-        double[][] pos = positions;
-        int[][] tris = triangles;
-        int sh = shift, m = mask;
-        int[] stack = stacks.triangles;
-        double[] entries = stacks.triangleEntries;
-        double[] lanes = stacks.lanes;
-        double[] found = anyHit ? null : stacks.foundBary;
-        double best = maxDistance, b1 = 0, b2 = 0;
-        int bestEntry = -1, tested = 0, top = 0, node = 0;
-        walk:
-        while (true) {
-            double cull = best * BinaryBvh.CULL_SCALE;
-            top = VectorWalk.visit8(bvh, node, ox, oy, oz, ix, iy, iz, nx, ny, nz, fx, fy, fz, cull, sorted, stack,
-                    entries, lanes, top);
-            if (cost != null) {
-                tested += bvh.childCount(node);
-            }
-            while (top > 0) {
-                top--;
-                if (entries[top] > best * BinaryBvh.CULL_SCALE) {
-                    continue; // the best hit so far comes before this child's box
-                }
-                int child = stack[top];
-                if (child >= 0) {
-                    node = child;
-                    continue walk;
-                }
-                for (int k = WideBvh.leafFirst(child), end = k + WideBvh.leafCount(child); k < end; k++) {
-                    int e = order[k], a, b, c;
-                    if (corners != null) {
-                        long v = corners[k];
-                        a = 3 * (int) (v & VERTEX_MASK);
-                        b = 3 * (int) (v >>> VERTEX_BITS & VERTEX_MASK);
-                        c = 3 * (int) (v >>> 2 * VERTEX_BITS);
-                    } else {
-                        int[] tri = tris[e >>> sh];
-                        int i = 3 * (e & m);
-                        a = 3 * tri[i];
-                        b = 3 * tri[i + 1];
-                        c = 3 * tri[i + 2];
-                    }
-                    tested++;
-                    double t = Watertight.intersect(pos[e >>> sh], a, b, c, kx, ky, kz, okx, oky, okz, sx, sy, sz,
-                            best, found);
-                    if (t != Double.POSITIVE_INFINITY && wins(t, e, best, bestEntry)) {
-                        best = t;
-                        bestEntry = e;
-                        if (anyHit) {
-                            break walk;
-                        }
-                        b1 = found[0];
-                        b2 = found[1];
-                    }
-                }
-            }
-            break;
-        }
-        return finish(best, bestEntry, b1, b2, anyHit, tested, cost, stacks);
+        return VectorWalk.walk8(this, bvh, order, vertices, positions, triangles, ox, oy, oz, ix, iy, iz, kx, ky,
+                kz, okx, oky, okz, sx, sy, sz, maxDistance, anyHit, cost, stacks);
     }
 
     /**

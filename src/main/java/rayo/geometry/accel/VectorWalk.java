@@ -10,7 +10,7 @@ import jdk.incubator.vector.VectorSpecies;
  * The box tests of a {@link WideBvh} node as one Vector API operation
  * ({@code jdk.incubator.vector}): four doubles (256 bits, AVX2) for a 4-wide node, in the
  * whole walk of a 4-wide tree ({@link #walk4}), and eight (512 bits, AVX-512) for an 8-wide
- * one, one visit at a time ({@link #visit8}). The only class of rayo that
+ * one ({@link #walk8}). The only class of rayo that
  * names the incubator module: it is loaded only when {@link VectorSupport#ENABLED} says the
  * module is there, so without {@code --add-modules jdk.incubator.vector} nothing of it runs
  * and the scalar binary walk is used instead.
@@ -39,9 +39,9 @@ public final class VectorWalk {
     private VectorWalk() {
     }
 
-    // walk4 and visit8 test boxes the same way on two species (the Vector API compiles to vector
+    // walk4 and walk8 test boxes the same way on two species (the Vector API compiles to vector
     // instructions only where the species is a constant, so each width has its own method); they
-    // differ in what follows the test (see walk4).
+    // differ in how they pick the nearest child entered (see each).
 
     /**
      * Whether this machine runs four-double vectors natively (the preferred species holds at
@@ -57,43 +57,6 @@ public final class VectorWalk {
     }
 
     /**
-     * Tests the 8 child boxes of node {@code node} of {@code tree} (a 8-wide tree) and
-     * pushes the children entered on {@code stack} (with their entry distances in
-     * {@code entries}), sorted so that the nearest is on top; returns the new top.
-     * {@code lanes} is scratch of at least 8 doubles.
-     *
-     * @param nx the near x face's offset, {@link WideBvh#nearX}; likewise {@code ny}, {@code nz}
-     * @param fx the far x face's offset, {@link WideBvh#far}; likewise {@code fy}, {@code fz}
-     * @param cull the farthest entry still worth entering: the best hit so far times
-     *     {@link BinaryBvh#CULL_SCALE}
-     * @param sorted whether the children pushed must be sorted nearest on top
-     */
-    public static int visit8(WideBvh tree, int node, double ox, double oy, double oz, double ix, double iy,
-            double iz, int nx, int ny, int nz, int fx, int fy, int fz, double cull, boolean sorted, int[] stack,
-            double[] entries, double[] lanes, int top) {
-        float[] box = tree.boxes;
-        int base = 6 * 8 * node;
-        DoubleVector vox = DoubleVector.broadcast(D8, ox), voy = DoubleVector.broadcast(D8, oy);
-        DoubleVector voz = DoubleVector.broadcast(D8, oz);
-        DoubleVector vix = DoubleVector.broadcast(D8, ix), viy = DoubleVector.broadcast(D8, iy);
-        DoubleVector viz = DoubleVector.broadcast(D8, iz);
-        DoubleVector t0 = larger(larger(load8(box, base + nx).sub(vox).mul(vix),
-                load8(box, base + ny).sub(voy).mul(viy)), load8(box, base + nz).sub(voz).mul(viz));
-        DoubleVector t1 = smaller(smaller(load8(box, base + fx).sub(vox).mul(vix),
-                load8(box, base + fy).sub(voy).mul(viy)), load8(box, base + fz).sub(voz).mul(viz));
-        VectorMask<Double> entered = t0.compare(VectorOperators.LE, t1.mul(WideBvh.EXIT_SCALE))
-                .and(t0.compare(VectorOperators.LE, cull))
-                .and(t1.compare(VectorOperators.GE, 0));
-        if (!entered.anyTrue()) {
-            return top;
-        }
-        // The entries of the children entered, +∞ for the others. (Not the mask's bits: on JDK 17
-        // VectorMask.toLong is not compiled to one instruction, and boxing the mask cost half the walk.)
-        INFINITY8.blend(t0, entered).intoArray(lanes, 0);
-        return push(tree.children, 8 * node, 8, sorted, stack, entries, lanes, top);
-    }
-
-    /**
      * The whole walk of a 4-wide tree for {@link TriangleBvh#walk}: each visit tests the node's
      * four boxes in one vector operation and goes on at once into the nearest child entered,
      * pushing only the others; the walk pops only when a visit enters nothing or a leaf has
@@ -102,13 +65,12 @@ public final class VectorWalk {
      *
      * <p>The entries are taken out of the vector lane by lane and sorted in registers (a network
      * of five compare-exchanges, farthest first), so the next node is known without a round trip
-     * through the stack's memory: the walk of {@link #visit8} pushes every child entered and pops
-     * the nearest back, a store and a load on every visit's critical path. On an AVX2 machine
+     * through the stack's memory: a walk that pushes every child entered and pops the nearest back
+     * has a store and a load on every visit's critical path. On an AVX2 machine
      * (docs/benchmarks.md, stop 14) this walk was 1.13–1.15× as fast on camera rays, 1.2–1.29×
      * on incoherent ones and 1.15–1.31× on shadow segments in one JVM. The any-hit walk goes
      * into the last slot entered (the smallest box, {@link WideBvh}) and pushes the others in
-     * slot order, as before. The 8-wide walk was not changed: no AVX-512 machine was at hand to
-     * measure it on.
+     * slot order, as before.
      */
     static double walk4(TriangleBvh mesh, WideBvh bvh, int[] order, long[] corners, double[][] pos, int[][] tris,
             double ox, double oy, double oz, double ix, double iy, double iz, int kx, int ky, int kz, double okx,
@@ -214,32 +176,136 @@ public final class VectorWalk {
         return mesh.finish(best, bestEntry, b1, b2, anyHit, tested, cost, stacks);
     }
 
+    /**
+     * The whole walk of an 8-wide tree for {@link TriangleBvh#walk}, as {@link #walk4} walks a
+     * 4-wide one: each visit tests the node's eight boxes in one vector operation (eight doubles,
+     * 512 bits: AVX-512) and goes on at once into the nearest child entered, pushing only the
+     * others (sorted nearest on top); it pops only when a visit enters nothing or a leaf has been
+     * tested. The any-hit walk goes into the last slot entered (the smallest box,
+     * {@link WideBvh}) and pushes the others in slot order. The entries leave the vector in one
+     * store; eight lanes are too many to sort in registers as {@link #walk4} does, so the nearest
+     * is found in one scan of them and only the others go through the stack. On an AVX-512
+     * machine (docs/benchmarks.md, stop 18) this was 1.06–1.12× as fast on camera rays and
+     * 1.08–1.15× on incoherent ones as the walk it replaced, which pushed every child entered
+     * and popped the nearest back (a store and a load on every visit's critical path), in one
+     * JVM; the same on shadow segments.
+     */
+    static double walk8(TriangleBvh mesh, WideBvh bvh, int[] order, long[] corners, double[][] pos, int[][] tris,
+            double ox, double oy, double oz, double ix, double iy, double iz, int kx, int ky, int kz, double okx,
+            double oky, double okz, double sx, double sy, double sz, double maxDistance, boolean anyHit, int[] cost,
+            TraversalStack stacks) {
+        int nx = bvh.nearX(ix), ny = bvh.nearY(iy), nz = bvh.nearZ(iz);
+        int fx = bvh.far(nx), fy = bvh.far(ny), fz = bvh.far(nz);
+        int sh = mesh.shift(), m = mesh.mask();
+        float[] box = bvh.boxes;
+        int[] kids = bvh.children;
+        int[] stack = stacks.triangles;
+        double[] entries = stacks.triangleEntries;
+        double[] lanes = stacks.lanes;
+        double[] found = anyHit ? null : stacks.foundBary;
+        DoubleVector vox = DoubleVector.broadcast(D8, ox), voy = DoubleVector.broadcast(D8, oy);
+        DoubleVector voz = DoubleVector.broadcast(D8, oz);
+        DoubleVector vix = DoubleVector.broadcast(D8, ix), viy = DoubleVector.broadcast(D8, iy);
+        DoubleVector viz = DoubleVector.broadcast(D8, iz);
+        double best = maxDistance, b1 = 0, b2 = 0;
+        double cull = best * BinaryBvh.CULL_SCALE;
+        int bestEntry = -1, tested = 0, top = 0, child = 0;
+        walk:
+        while (true) {
+            if (child >= 0) {
+                int node = child, base = 6 * 8 * node, first = 8 * node;
+                DoubleVector t0 = larger(larger(load8(box, base + nx).sub(vox).mul(vix),
+                        load8(box, base + ny).sub(voy).mul(viy)), load8(box, base + nz).sub(voz).mul(viz));
+                DoubleVector t1 = smaller(smaller(load8(box, base + fx).sub(vox).mul(vix),
+                        load8(box, base + fy).sub(voy).mul(viy)), load8(box, base + fz).sub(voz).mul(viz));
+                VectorMask<Double> entered = t0.compare(VectorOperators.LE, t1.mul(WideBvh.EXIT_SCALE))
+                        .and(t0.compare(VectorOperators.LE, cull))
+                        .and(t1.compare(VectorOperators.GE, 0));
+                if (cost != null) {
+                    tested += bvh.childCount(node);
+                }
+                if (entered.anyTrue()) {
+                    INFINITY8.blend(t0, entered).intoArray(lanes, 0);
+                    int pushed = top;
+                    double near = Double.POSITIVE_INFINITY;
+                    int next = 0;
+                    for (int c = 0; c < 8; c++) {
+                        double e = lanes[c];
+                        if (e == Double.POSITIVE_INFINITY) {
+                            continue; // not entered
+                        }
+                        if (near != Double.POSITIVE_INFINITY) {
+                            if (anyHit || e < near) { // this one goes next: the one kept so far waits
+                                stack[top] = next;
+                                entries[top++] = near;
+                            } else {
+                                stack[top] = kids[first + c];
+                                entries[top++] = e;
+                                continue;
+                            }
+                        }
+                        near = e;
+                        next = kids[first + c];
+                    }
+                    if (near != Double.POSITIVE_INFINITY) { // else entered only at +∞: nothing there
+                        if (!anyHit && top - pushed > 1) {
+                            WideBvh.sortPushed(stack, entries, top, top - pushed);
+                        }
+                        child = next;
+                        continue;
+                    }
+                }
+            } else {
+                // The same leaf loop as walk4's: each walk keeps its own copy inline, for the JIT.
+                for (int k = WideBvh.leafFirst(child), end = k + WideBvh.leafCount(child); k < end; k++) {
+                    int e = order[k], a, b, c;
+                    if (corners != null) {
+                        long v = corners[k];
+                        a = 3 * (int) (v & TriangleBvh.VERTEX_MASK);
+                        b = 3 * (int) (v >>> TriangleBvh.VERTEX_BITS & TriangleBvh.VERTEX_MASK);
+                        c = 3 * (int) (v >>> 2 * TriangleBvh.VERTEX_BITS);
+                    } else {
+                        int[] tri = tris[e >>> sh];
+                        int i = 3 * (e & m);
+                        a = 3 * tri[i];
+                        b = 3 * tri[i + 1];
+                        c = 3 * tri[i + 2];
+                    }
+                    tested++;
+                    double t = Watertight.intersect(pos[e >>> sh], a, b, c, kx, ky, kz, okx, oky, okz, sx, sy, sz,
+                            best, found);
+                    if (t != Double.POSITIVE_INFINITY && TriangleBvh.wins(t, e, best, bestEntry)) {
+                        best = t;
+                        bestEntry = e;
+                        if (anyHit) {
+                            break walk;
+                        }
+                        cull = best * BinaryBvh.CULL_SCALE;
+                        b1 = found[0];
+                        b2 = found[1];
+                    }
+                }
+            }
+            // Pop the nearest pending child the ray still reaches before the best hit.
+            while (true) {
+                if (top == 0) {
+                    break walk;
+                }
+                top--;
+                if (entries[top] <= cull) {
+                    child = stack[top];
+                    break;
+                }
+            }
+        }
+        return mesh.finish(best, bestEntry, b1, b2, anyHit, tested, cost, stacks);
+    }
+
     /** Pushes {@code child} with its entry distance if it was entered ({@code entry} finite); returns the new top. */
     private static int push(int child, double entry, int[] stack, double[] entries, int top) {
         if (entry != Double.POSITIVE_INFINITY) {
             stack[top] = child;
             entries[top++] = entry;
-        }
-        return top;
-    }
-
-    /**
-     * Pushes the children whose entry in {@code lanes} is finite, then, if {@code sorted}, sorts
-     * them nearest on top (the any-hit walk, which stops at any hit, skips the sort).
-     */
-    private static int push(int[] kids, int first, int width, boolean sorted, int[] stack, double[] entries,
-            double[] lanes, int top) {
-        int pushed = 0;
-        for (int c = 0; c < width; c++) {
-            double entry = lanes[c];
-            if (entry != Double.POSITIVE_INFINITY) {
-                stack[top] = kids[first + c];
-                entries[top++] = entry;
-                pushed++;
-            }
-        }
-        if (sorted && pushed > 1) {
-            WideBvh.sortPushed(stack, entries, top, pushed);
         }
         return top;
     }

@@ -172,8 +172,8 @@ public final class WideBvh {
     }
 
     /**
-     * Sorts the {@code n ≤ 4} nodes just pushed, {@code stack[top − n .. top − 1]}, so that
-     * the nearest entry is on top (last): insertion sort, at most six compares.
+     * Sorts the {@code n} nodes just pushed, {@code stack[top − n .. top − 1]}, so that the
+     * nearest entry is on top (last): insertion sort, for the few ({@code n < 8}) a visit pushes.
      */
     public static void sortPushed(int[] stack, double[] entries, int top, int n) {
         for (int i = top - n + 1; i < top; i++) {
