@@ -185,10 +185,11 @@ public final class VectorWalk {
      * {@link WideBvh}) and pushes the others in slot order. The entries leave the vector in one
      * store; eight lanes are too many to sort in registers as {@link #walk4} does, so the nearest
      * is found in one scan of them and only the others go through the stack. On an AVX-512
-     * machine (docs/benchmarks.md, stop 18) this was 1.06–1.12× as fast on camera rays and
-     * 1.08–1.15× on incoherent ones as the walk it replaced, which pushed every child entered
+     * machine (docs/benchmarks.md, stop 18) this was 1.03–1.08× as fast on camera rays and
+     * 1.02–1.16× on incoherent ones as the walk it replaced, which pushed every child entered
      * and popped the nearest back (a store and a load on every visit's critical path), in one
-     * JVM; the same on shadow segments.
+     * JVM on a noisy host (a second copy of the old walk moved by up to 15 % in the same runs);
+     * the same on shadow segments.
      */
     static double walk8(TriangleBvh mesh, WideBvh bvh, int[] order, long[] corners, double[][] pos, int[][] tris,
             double ox, double oy, double oz, double ix, double iy, double iz, int kx, int ky, int kz, double okx,
