@@ -188,7 +188,7 @@ public final class VectorWalk {
      * machine (docs/benchmarks.md, stop 18) this was 1.03–1.08× as fast on camera rays and
      * 1.02–1.16× on incoherent ones as the walk it replaced, which pushed every child entered
      * and popped the nearest back (a store and a load on every visit's critical path), in one
-     * JVM on a noisy host (a second copy of the old walk moved by up to 15 % in the same runs);
+     * JVM on a noisy host (a second copy of the old walk moved by up to 17 % in the same runs);
      * the same on shadow segments.
      */
     static double walk8(TriangleBvh mesh, WideBvh bvh, int[] order, long[] corners, double[][] pos, int[][] tris,
