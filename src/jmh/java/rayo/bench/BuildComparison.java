@@ -27,7 +27,8 @@ import java.util.Locale;
  * cast twice in a row ({@code hitDistanceTwice}, {@code intersectsTwice}: the second cast runs from the cache, so the difference to
  * one cast is what a ray costs without waiting on memory), or {@code batch}: that query through
  * a {@link rayo.geometry.RayBatch} of {@value PassRunner#BATCH} rays ({@code hitDistanceBatch}
- * runs {@code Scene.intersect(batch)}, {@code intersectsBatch} {@code Scene.intersects(batch)}). {@code scripts/compare-builds.sh}
+ * runs {@code Scene.intersect(batch)}, {@code intersectsBatch} {@code Scene.intersects(batch)}), or {@code scene=PATH}:
+ * that build loads this OBJ instead of {@code SCENE.obj} (the same geometry written another way, say). {@code scripts/compare-builds.sh}
  * builds the jars.
  *
  * <p>Used for the stop-10 technique measurements in docs/benchmarks.md: the median ratio of
@@ -64,6 +65,7 @@ public final class BuildComparison {
         Object[] runner = new Object[n];
         Method[] pass = new Method[n];
         String[] query = new String[n];
+        String[] scene = new String[n];
         int[] size = new int[rays.length];
         for (int b = 0; b < n; b++) {
             String[] parts = builds.get(b).split("\\|", 2);
@@ -72,6 +74,8 @@ public final class BuildComparison {
                 String[] p = kv.split("=", 2);
                 if (p[0].equals("query")) {
                     query[b] = p[1];
+                } else if (p[0].equals("scene")) {
+                    scene[b] = p[1];
                 } else {
                     System.setProperty(p[0], p[1]);
                     set.add(p[0]);
@@ -80,7 +84,7 @@ public final class BuildComparison {
             URLClassLoader loader = new URLClassLoader(new URL[] {new File(parts[0]).toURI().toURL()},
                     ClassLoader.getPlatformClassLoader());
             Class<?> k = loader.loadClass(PassRunner.class.getName());
-            runner[b] = k.getConstructor(String.class, String[].class).newInstance(obj, rays);
+            runner[b] = k.getConstructor(String.class, String[].class).newInstance(scene[b] != null ? scene[b] : obj, rays);
             pass[b] = k.getMethod("pass", int.class, String.class);
             for (int s = 0; s < rays.length; s++) {
                 size[s] = (Integer) k.getMethod("size", int.class).invoke(runner[b], s);
