@@ -52,6 +52,25 @@ public final class Aggregate {
      *     element's index)
      */
     public Aggregate(List<? extends Primitive> primitives) {
+        this(primitives, false);
+    }
+
+    /**
+     * The aggregate of {@code primitives}, as {@link #Aggregate(List)} makes it, with the corners
+     * of the one tree's triangles copied into its leaves when {@code copyCornersIntoLeaves}: 72
+     * bytes more a triangle of the meshes placed as they are, for faster walks where rays wait
+     * on memory, and the same answers bit for bit ({@link rayo.scene.Scene.Builder#copyCornersIntoLeaves}).
+     *
+     * @param primitives the primitives, each placed in world space by its own transform; a
+     *     primitive's position in the list is the object index its hits report
+     * @param copyCornersIntoLeaves whether the one tree over the meshes holds its own copy of
+     *     their triangles' corners, in leaf order
+     * @throws NullPointerException if the list or an element is null (the message names the
+     *     element's index)
+     * @throws IllegalArgumentException if the meshes have too many triangles for one copy of
+     *     their corners (more than {@code (2^31 − 1)/9})
+     */
+    public Aggregate(List<? extends Primitive> primitives, boolean copyCornersIntoLeaves) {
         this.primitives = primitives.toArray(new Primitive[0]);
         List<Integer> planes = new ArrayList<>();
         int n = this.primitives.length;
@@ -94,7 +113,7 @@ public final class Aggregate {
         this.meshes = asIs.isEmpty() ? null : TriangleBvh.build(
                 asIs.stream().map(Mesh::positionArray).toArray(double[][]::new),
                 asIs.stream().map(Mesh::triangleArray).toArray(int[][]::new),
-                asIs.stream().map(Mesh::degenerateFlags).toArray(long[][]::new));
+                asIs.stream().map(Mesh::degenerateFlags).toArray(long[][]::new), copyCornersIntoLeaves);
     }
 
     /**
@@ -424,7 +443,8 @@ public final class Aggregate {
 
     @Override
     public String toString() {
-        return "Aggregate[" + primitives.length + " primitives, " + meshObjects.length + " meshes in one tree, "
+        return "Aggregate[" + primitives.length + " primitives, " + meshObjects.length + " meshes in one tree"
+                + (meshes != null && meshes.copiesCorners() ? " (corners copied into its leaves), " : ", ")
                 + unbounded.length + " unbounded" + (bvh == null ? "" : ", " + bvh.nodeCount() + " nodes over objects")
                 + "]";
     }

@@ -37,6 +37,7 @@ public final class Scene {
     private final Camera camera;
     private final List<PointLight> lights;
     private final Aggregate aggregate;
+    private final boolean copiesCorners;
 
     private Scene(Builder builder) {
         this.objects = builder.objects.toArray(new SceneObject[0]);
@@ -44,7 +45,8 @@ public final class Scene {
         for (SceneObject object : objects) {
             primitives.add(object.primitive());
         }
-        this.aggregate = new Aggregate(primitives);
+        this.aggregate = new Aggregate(primitives, builder.copyCornersIntoLeaves);
+        this.copiesCorners = builder.copyCornersIntoLeaves;
         this.camera = builder.camera;
         this.lights = List.copyOf(builder.lights);
     }
@@ -92,9 +94,20 @@ public final class Scene {
     }
 
     /**
-     * A builder pre-filled with this scene's objects (in order), camera and lights, to make a
-     * scene with more: {@code Scene.load(file).toBuilder().add(myTorus).build()}. The scene
-     * itself does not change; the objects are shared, not copied (they are immutable).
+     * Whether this scene's tree holds its own copy of the triangles' corners
+     * ({@link Builder#copyCornersIntoLeaves}).
+     *
+     * @return true when the corners were copied into the leaves
+     */
+    public boolean copiesCornersIntoLeaves() {
+        return copiesCorners;
+    }
+
+    /**
+     * A builder pre-filled with this scene's objects (in order), camera, lights and
+     * {@link Builder#copyCornersIntoLeaves} setting, to make a scene with more:
+     * {@code Scene.load(file).toBuilder().add(myTorus).build()}. The scene itself does not
+     * change; the objects are shared, not copied (they are immutable).
      *
      * @return a new builder holding everything this scene holds
      */
@@ -103,6 +116,7 @@ public final class Scene {
         builder.objects.addAll(List.of(objects));
         builder.lights.addAll(lights);
         builder.camera = camera;
+        builder.copyCornersIntoLeaves = copiesCorners;
         return builder;
     }
 
@@ -355,6 +369,7 @@ public final class Scene {
         private final List<SceneObject> objects = new ArrayList<>();
         private final List<PointLight> lights = new ArrayList<>();
         private Camera camera;
+        private boolean copyCornersIntoLeaves;
 
         private Builder() {
         }
@@ -412,6 +427,26 @@ public final class Scene {
          */
         public Builder light(PointLight light) {
             lights.add(Objects.requireNonNull(light, "light"));
+            return this;
+        }
+
+        /**
+         * Whether the scene's one tree over its meshes keeps its own copy of every triangle's
+         * three corners, side by side in the order of its leaves (off by default). A leaf's
+         * triangles are then one sequential read from the tree instead of a lookup of their
+         * vertex indices and three reads of the mesh's vertices. That costs 72 bytes a triangle
+         * (the lecture scene goes from 60.1 to 124.1 bytes a triangle, meshes included), and on
+         * a 2-core AMD EPYC it made camera rays 1.04–1.10×, incoherent rays 1.09× and shadow
+         * segments 1.10–1.11× as fast (docs/benchmarks.md, stop 19): worth it where the memory
+         * is there. The answers are the same bit for bit:
+         * the same corners go through the same triangle test. It applies to the meshes placed as
+         * they are (every object of an OBJ file); instanced meshes keep their own compact trees.
+         *
+         * @param copy whether to copy the corners into the tree's leaves
+         * @return this builder
+         */
+        public Builder copyCornersIntoLeaves(boolean copy) {
+            this.copyCornersIntoLeaves = copy;
             return this;
         }
 

@@ -61,6 +61,37 @@ class AggregateTest {
         assertFalse(TriangleBvh.fits(3, 10, Mesh.MAX_TRIANGLES + 1L), "more than one hierarchy holds");
         assertFalse(TriangleBvh.fits(0, 0, 0));
         assertThrows(IllegalArgumentException.class, () -> TriangleBvh.build(new double[0][], new int[0][], new long[0][]));
+        // The leaves' copy of the corners: nine doubles a triangle in one array.
+        assertTrue(TriangleBvh.cornersFit(Integer.MAX_VALUE / 9));
+        assertFalse(TriangleBvh.cornersFit(Integer.MAX_VALUE / 9 + 1));
+    }
+
+    @Test
+    void theCornersGoInTheLeavesOnlyWhenAskedAndChangeNoAnswer() {
+        Mesh a = TestMeshes.sphere(6, 12, 1);
+        Mesh b = TestMeshes.grid(4, (i, j) -> 0.3 * i * j);
+        Aggregate compact = new Aggregate(List.of(a, b));
+        Aggregate copied = new Aggregate(List.of(a, b), true);
+        assertFalse(compact.toString().contains("corners copied"), compact.toString());
+        assertTrue(copied.toString().contains("2 meshes in one tree (corners copied into its leaves)"), copied.toString());
+        java.util.SplittableRandom r = new java.util.SplittableRandom(5);
+        int hits = 0;
+        for (int i = 0; i < 2000; i++) {
+            Ray ray = new Ray(new Vector3(4 * r.nextDouble() - 2, 4 * r.nextDouble() - 2, 4 * r.nextDouble() - 2),
+                    new Vector3(r.nextDouble() - 0.5, r.nextDouble() - 0.5, r.nextDouble() - 0.5));
+            CollisionData x = compact.intersect(ray), y = copied.intersect(ray);
+            assertEquals(x.getT(), y.getT(), "ray " + i);
+            assertEquals(x.isHit(), y.isHit(), "ray " + i);
+            if (x.isHit()) {
+                hits++;
+                assertEquals(x.getObjectIndex(), y.getObjectIndex(), "ray " + i);
+                assertEquals(x.getTriangleIndex(), y.getTriangleIndex(), "ray " + i);
+                assertEquals(x.getPoint(), y.getPoint(), "ray " + i);
+                assertEquals(x.getNormal(), y.getNormal(), "ray " + i);
+            }
+            assertEquals(compact.intersects(ray), copied.intersects(ray), "ray " + i);
+        }
+        assertTrue(hits > 400, hits + " of 2000 rays hit: too few to compare");
     }
 
     @Test

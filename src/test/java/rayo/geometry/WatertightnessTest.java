@@ -26,8 +26,8 @@ import rayo.testing.Scale;
  * No ray slips through a shared edge or vertex of a closed mesh (issue 9, item 5): rays from
  * inside an icosphere, a cube of shared vertices and the bundled torus knot, aimed exactly
  * at every vertex, every edge midpoint and random points on every edge, must all hit, through
- * {@link Mesh}, through {@link Scene} and through its batch queries, at the identity and under a
- * TRS transform. The same rays through Möller–Trumbore, the kernel rayo shipped before,
+ * {@link Mesh}, through {@link Scene} and through its batch queries, at the identity (also with the
+ * corners copied into the scene tree's leaves) and under a TRS transform. The same rays through Möller–Trumbore, the kernel rayo shipped before,
  * escape: the test can see a leak.
  */
 class WatertightnessTest {
@@ -55,45 +55,56 @@ class WatertightnessTest {
     void noRayEscapesThroughAnEdgeOrVertex(Closed closed) {
         for (Transform placement : new Transform[] {Transform.identity(), TRS}) {
             Mesh mesh = closed.mesh().withTransform(placement);
-            Scene scene = Scene.builder().add(mesh).build();
             List<Ray> rays = rays(closed, placement, 9);
-            int meshEscapes = 0, sceneEscapes = 0, anyHitEscapes = 0, intersectEscapes = 0, batchEscapes = 0;
-            rayo.geometry.RayBatch batch = new rayo.geometry.RayBatch(256);
-            for (int start = 0; start < rays.size(); start += batch.capacity()) {
-                batch.clear();
-                for (int i = start; i < Math.min(rays.size(), start + batch.capacity()); i++) {
-                    batch.add(rays.get(i));
-                }
-                scene.intersect(batch);
-                for (int i = 0; i < batch.size(); i++) {
-                    batchEscapes += batch.isHit(i) ? 0 : 1;
-                }
-                scene.intersects(batch);
-                for (int i = 0; i < batch.size(); i++) {
-                    batchEscapes += batch.isHit(i) ? 0 : 1;
-                }
+            // At the identity the mesh goes in the scene's one tree, whose leaves can hold a copy of its corners;
+            // under the TRS it is an instance with its own tree, which the copy does not change.
+            for (boolean copy : placement == TRS ? new boolean[] {false} : new boolean[] {false, true}) {
+                Scene scene = Scene.builder().add(mesh).copyCornersIntoLeaves(copy).build();
+                assertNoEscapes(closed, placement, copy, mesh, scene, rays);
             }
-            for (Ray ray : rays) {
-                if (mesh.hitDistance(ray) == Double.POSITIVE_INFINITY) {
-                    meshEscapes++;
-                }
-                if (scene.hitDistance(ray) == Double.POSITIVE_INFINITY) {
-                    sceneEscapes++;
-                }
-                if (!scene.intersects(ray)) {
-                    anyHitEscapes++;
-                }
-                if (!scene.intersect(ray).isHit()) {
-                    intersectEscapes++;
-                }
-            }
-            String where = closed.name() + (placement == TRS ? " under a TRS" : "") + ", " + rays.size() + " rays";
-            assertEquals(0, meshEscapes, "escapes through Mesh.hitDistance, " + where);
-            assertEquals(0, sceneEscapes, "escapes through Scene.hitDistance, " + where);
-            assertEquals(0, anyHitEscapes, "escapes through Scene.intersects, " + where);
-            assertEquals(0, intersectEscapes, "escapes through Scene.intersect, " + where);
-            assertEquals(0, batchEscapes, "escapes through the batch queries, " + where);
         }
+    }
+
+    /** Asserts that no ray of {@code rays} escapes through the mesh's or the scene's queries, one by one or in batches. */
+    private static void assertNoEscapes(Closed closed, Transform placement, boolean copy, Mesh mesh, Scene scene,
+            List<Ray> rays) {
+        int meshEscapes = 0, sceneEscapes = 0, anyHitEscapes = 0, intersectEscapes = 0, batchEscapes = 0;
+        rayo.geometry.RayBatch batch = new rayo.geometry.RayBatch(256);
+        for (int start = 0; start < rays.size(); start += batch.capacity()) {
+            batch.clear();
+            for (int i = start; i < Math.min(rays.size(), start + batch.capacity()); i++) {
+                batch.add(rays.get(i));
+            }
+            scene.intersect(batch);
+            for (int i = 0; i < batch.size(); i++) {
+                batchEscapes += batch.isHit(i) ? 0 : 1;
+            }
+            scene.intersects(batch);
+            for (int i = 0; i < batch.size(); i++) {
+                batchEscapes += batch.isHit(i) ? 0 : 1;
+            }
+        }
+        for (Ray ray : rays) {
+            if (mesh.hitDistance(ray) == Double.POSITIVE_INFINITY) {
+                meshEscapes++;
+            }
+            if (scene.hitDistance(ray) == Double.POSITIVE_INFINITY) {
+                sceneEscapes++;
+            }
+            if (!scene.intersects(ray)) {
+                anyHitEscapes++;
+            }
+            if (!scene.intersect(ray).isHit()) {
+                intersectEscapes++;
+            }
+        }
+        String where = closed.name() + (placement == TRS ? " under a TRS" : "")
+                + (copy ? ", corners copied into the leaves" : "") + ", " + rays.size() + " rays";
+        assertEquals(0, meshEscapes, "escapes through Mesh.hitDistance, " + where);
+        assertEquals(0, sceneEscapes, "escapes through Scene.hitDistance, " + where);
+        assertEquals(0, anyHitEscapes, "escapes through Scene.intersects, " + where);
+        assertEquals(0, intersectEscapes, "escapes through Scene.intersect, " + where);
+        assertEquals(0, batchEscapes, "escapes through the batch queries, " + where);
     }
 
     /**

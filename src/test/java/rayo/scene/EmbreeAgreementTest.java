@@ -107,6 +107,33 @@ class EmbreeAgreementTest {
         assertTrue(tally.agrees(), set + ", intersects against Embree's hit or miss: " + tally);
     }
 
+    /**
+     * The same scene built with its triangles' corners copied into the leaves
+     * ({@link Scene.Builder#copyCornersIntoLeaves}) gives every ray the same answer, bit for bit
+     * (t, object, triangle; blocked or not), so it agrees with Embree exactly as the compact
+     * scene does.
+     */
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("sets")
+    void withTheCornersInTheLeavesEveryAnswerIsTheSame(RaySet set) throws IOException {
+        Scene compact = scene(set);
+        Scene copied = compact.toBuilder().copyCornersIntoLeaves(true).build();
+        assertTrue(copied.copiesCornersIntoLeaves() && !compact.copiesCornersIntoLeaves());
+        double[] rays = rays(set);
+        RayAnswers expected = castClosest(compact, rays), got = castClosest(copied, rays);
+        for (int i = 0; i < expected.size(); i++) {
+            int k = i;
+            assertEquals(Double.doubleToRawLongBits(expected.t()[i]), Double.doubleToRawLongBits(got.t()[i]),
+                    () -> set + ", ray " + k + ": t " + got.t()[k] + " against " + expected.t()[k]);
+            assertEquals(expected.object()[i], got.object()[i], () -> set + ", ray " + k + ": object");
+            assertEquals(expected.triangle()[i], got.triangle()[i], () -> set + ", ray " + k + ": triangle");
+        }
+        RayAnswers expectedAny = castAny(compact, rays), gotAny = castAny(copied, rays);
+        for (int i = 0; i < expectedAny.size(); i++) {
+            assertEquals(expectedAny.t()[i], gotAny.t()[i], set + ", ray " + i + ": blocked or not");
+        }
+    }
+
     @ParameterizedTest(name = "{0}")
     @MethodSource("sets")
     void anyHitAndClosestHitAgreeOnEveryRay(RaySet set) throws IOException {

@@ -62,14 +62,17 @@ public class SceneBruteForceTest {
      * the aggregate's one tree over their triangles; here 150 of them (so leaf entries carry an
      * 8-bit part), one added twice, one of only degenerate triangles, beside instanced meshes,
      * spheres and a plane in the other tree. Ties between the copy and its original are
-     * allowed by {@link #check}; everything else must name the same object and triangle.
+     * allowed by {@link #check}; everything else must name the same object and triangle. The
+     * same with the triangles' corners copied into the one tree's leaves.
      */
-    @Test
-    void meshesPlacedAsTheyAreShareOneTreeAndEqualBruteForce() {
+    @ParameterizedTest(name = "corners copied into the leaves: {0}")
+    @ValueSource(booleans = {false, true})
+    void meshesPlacedAsTheyAreShareOneTreeAndEqualBruteForce(boolean copyCorners) {
         SplittableRandom r = new SplittableRandom(7);
         Mesh ball = TestMeshes.sphere(6, 12, 1);
         Mesh sheet = TestMeshes.grid(5, (i, j) -> 0.4 * Math.sin(2.0 * i) * Math.cos(3.0 * j / 5));
-        Scene.Builder builder = Scene.builder().add(new Plane(Vector3.UNIT_Z, Transform.translation(new Vector3(0, 0, -21))));
+        Scene.Builder builder = Scene.builder().add(new Plane(Vector3.UNIT_Z, Transform.translation(new Vector3(0, 0, -21))))
+                .copyCornersIntoLeaves(copyCorners);
         Mesh first = null;
         for (int i = 0; i < 150; i++) {
             Transform t = Transform.trs(new Vector3(40 * r.nextDouble() - 20, 40 * r.nextDouble() - 20,

@@ -1,6 +1,7 @@
 package rayo.scene;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -41,6 +42,21 @@ class SceneToBuilderTest {
         assertEquals(4.75, hit.getT(), 1e-12);
         assertTrue(!loaded.intersect(down).isHit() || loaded.intersect(down).getT() > 5, "the old scene is unchanged");
         assertEquals(loaded.getObjectCount(), Scene.load(Path.of("scenes/showcase.json")).getObjectCount());
+    }
+
+    @Test
+    void theCornersInTheLeavesAreOffByDefaultAndGoWithTheBuilder() {
+        Scene.Builder builder = Scene.builder().add(rayo.geometry.TestMeshes.sphere(6, 12, 1));
+        Scene compact = builder.build();
+        Scene copied = builder.copyCornersIntoLeaves(true).build();
+        assertFalse(compact.copiesCornersIntoLeaves(), "off by default");
+        assertTrue(copied.copiesCornersIntoLeaves());
+        assertTrue(copied.toBuilder().build().copiesCornersIntoLeaves(), "toBuilder keeps the setting");
+        assertFalse(copied.toBuilder().copyCornersIntoLeaves(false).build().copiesCornersIntoLeaves());
+        assertFalse(compact.toBuilder().build().copiesCornersIntoLeaves());
+        Ray down = new Ray(new Vector3(0.1, 0.2, 5), new Vector3(0, 0, -1));
+        assertEquals(compact.intersect(down).getT(), copied.intersect(down).getT());
+        assertEquals(compact.intersect(down).getTriangleIndex(), copied.intersect(down).getTriangleIndex());
     }
 
     @Test

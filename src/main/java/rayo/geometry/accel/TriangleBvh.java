@@ -27,6 +27,16 @@ import java.util.Arrays;
  * nodes leave room for within 64 (the binary tree's do not, so the scalar walk reads the index
  * arrays). Without the copy too: a tree with a part of more than {@code 2^21} vertices.
  *
+ * <p><b>Corners in the leaves</b> (optional, {@link #build(double[][], int[][], long[][], boolean)}):
+ * both walks read a leaf's triangles from {@code corners[9k .. 9k+8]}, the three corners of leaf
+ * entry {@code k} copied in leaf order ({@code x, y, z} of {@code a}, then {@code b}, then
+ * {@code c}), so a leaf's triangles lie side by side and one load from the entry, with no index
+ * to follow: 72 bytes a triangle instead of the packed indices' 8 (the lecture scene's memory
+ * goes from 60.1 to 124.1 bytes a triangle), for 1.04–1.10× on camera rays, 1.09× on incoherent
+ * ones and 1.10–1.11× on shadow segments with the 4-wide walk (1.06, 1.13 and 1.09× with the
+ * scalar one), in one JVM (docs/benchmarks.md, stop 19). The same corners and the same kernel,
+ * so the same answers bit for bit.
+ *
  * <p>Of hits at equal {@code t}, the walks keep the least leaf entry (the first part, then
  * the least triangle index), so the triangle named does not depend on the tree's shape.
  *
@@ -47,12 +57,15 @@ public final class TriangleBvh {
     private final int[] order;
     /** The leaf entries' vertex indices in leaf order, packed ({@link #pack}), or null. */
     private final long[] vertices;
+    /** The leaf entries' corners in leaf order, nine doubles each ({@link #copyCorners}), or null. */
+    private final double[] corners;
 
     /** The bits of one vertex index in {@link #vertices}. */
     static final int VERTEX_BITS = 21;
     static final long VERTEX_MASK = (1L << VERTEX_BITS) - 1;
 
-    private TriangleBvh(double[][] positions, int[][] triangles, int shift, BinaryBvh binary, WideBvh wide) {
+    private TriangleBvh(double[][] positions, int[][] triangles, int shift, BinaryBvh binary, WideBvh wide,
+            boolean copyCorners) {
         this.positions = positions;
         this.triangles = triangles;
         this.shift = shift;
@@ -60,7 +73,8 @@ public final class TriangleBvh {
         this.binary = binary;
         this.wide = wide;
         this.order = wide != null ? wide.order : binary != null ? binary.order : null;
-        this.vertices = wide == null ? null : pack(order, positions, triangles, shift, mask);
+        this.corners = copyCorners && order != null ? copyCorners(order, positions, triangles, shift, mask) : null;
+        this.vertices = wide == null || corners != null ? null : pack(order, positions, triangles, shift, mask);
     }
 
     /**
@@ -83,9 +97,42 @@ public final class TriangleBvh {
         return packed;
     }
 
-    /** Whether the walks read the triangles' corners from the leaf-order copy (not the parts' index arrays). */
+    /**
+     * The corners of the leaf entries {@code order}, nine doubles each in leaf order: the
+     * {@code x, y, z} of corner {@code a}, then {@code b}, then {@code c}.
+     *
+     * @throws IllegalArgumentException if they would not fit one array (more than
+     *     {@code (2^31 − 1)/9} triangles)
+     */
+    private static double[] copyCorners(int[] order, double[][] positions, int[][] triangles, int shift, int mask) {
+        if (!cornersFit(order.length)) {
+            throw new IllegalArgumentException(order.length + " triangles are too many to copy their corners into"
+                    + " the leaves (at most " + Integer.MAX_VALUE / 9 + ")");
+        }
+        double[] copy = new double[9 * order.length];
+        for (int k = 0; k < order.length; k++) {
+            int part = order[k] >>> shift, i = 3 * (order[k] & mask);
+            int[] tri = triangles[part];
+            for (int v = 0; v < 3; v++) {
+                System.arraycopy(positions[part], 3 * tri[i + v], copy, 9 * k + 3 * v, 3);
+            }
+        }
+        return copy;
+    }
+
+    /** Whether the corners of {@code triangles} triangles fit one array of nine doubles each, as the leaves' copy holds them. */
+    public static boolean cornersFit(long triangles) {
+        return triangles >= 0 && triangles <= Integer.MAX_VALUE / 9;
+    }
+
+    /** Whether the walks read the triangles' corners from the leaf-order copy of their indices (not the parts' index arrays). */
     public boolean packsVertices() {
         return vertices != null;
+    }
+
+    /** Whether the walks read the triangles' corners from their copy in the leaves ({@link #build(double[][], int[][], long[][], boolean)}). */
+    public boolean copiesCorners() {
+        return corners != null;
     }
 
     /** The bits a leaf entry leaves for the triangle index when there are {@code parts} parts. */
@@ -110,13 +157,28 @@ public final class TriangleBvh {
      * @throws IllegalArgumentException if the parts do not {@link #fits fit} one hierarchy
      */
     public static TriangleBvh build(double[][] positions, int[][] triangles, long[][] degenerate) {
+        return build(positions, triangles, degenerate, false);
+    }
+
+    /**
+     * {@link #build(double[][], int[][], long[][])}, with the triangles' corners copied into the
+     * leaves when {@code copyCorners} (see the class comment: 72 bytes a triangle, faster on rays
+     * that wait on memory, the same answers).
+     *
+     * @throws IllegalArgumentException if the parts do not {@link #fits fit} one hierarchy, or
+     *     their corners do not fit one array
+     */
+    public static TriangleBvh build(double[][] positions, int[][] triangles, long[][] degenerate,
+            boolean copyCorners) {
         BinaryBvh tree = binaryTree(positions, triangles, degenerate);
         int shift = shiftFor(triangles.length);
         if (tree == null) {
-            return new TriangleBvh(positions, triangles, shift, null, null);
+            return new TriangleBvh(positions, triangles, shift, null, null, false);
         }
-        return VectorSupport.ENABLED ? new TriangleBvh(positions, triangles, shift, null, WideBvh.collapse(tree, VectorSupport.WIDTH))
-                : new TriangleBvh(positions, triangles, shift, tree, null);
+        return VectorSupport.ENABLED
+                ? new TriangleBvh(positions, triangles, shift, null, WideBvh.collapse(tree, VectorSupport.WIDTH),
+                        copyCorners)
+                : new TriangleBvh(positions, triangles, shift, tree, null, copyCorners);
     }
 
     /**
@@ -229,6 +291,7 @@ public final class TriangleBvh {
         float[] box = bvh.bounds;
         int[] links = bvh.links;
         int[] order = this.order;
+        double[] copy = corners;
         double[][] pos = positions;
         int[][] tris = triangles;
         int sh = shift, m = mask;
@@ -269,14 +332,26 @@ public final class TriangleBvh {
                     continue;
                 }
             } else {
-                // (the wide walks' leaf loop without the leaf-order copy: each walk keeps its loop inline, for the JIT.)
+                // (the wide walks' leaf loop without the packed indices: each walk keeps its loop inline, for the JIT.)
                 for (int k = links[2 * node], end = k + meta; k < end; k++) {
                     int e = order[k];
-                    int[] tri = tris[e >>> sh];
-                    int i = 3 * (e & m);
+                    double[] p;
+                    int a, b, c;
+                    if (copy != null) {
+                        p = copy;
+                        a = 9 * k;
+                        b = a + 3;
+                        c = a + 6;
+                    } else {
+                        int[] tri = tris[e >>> sh];
+                        int i = 3 * (e & m);
+                        p = pos[e >>> sh];
+                        a = 3 * tri[i];
+                        b = 3 * tri[i + 1];
+                        c = 3 * tri[i + 2];
+                    }
                     tested++;
-                    double t = Watertight.intersect(pos[e >>> sh], 3 * tri[i], 3 * tri[i + 1], 3 * tri[i + 2], kx, ky,
-                            kz, okx, oky, okz, sx, sy, sz, best, found);
+                    double t = Watertight.intersect(p, a, b, c, kx, ky, kz, okx, oky, okz, sx, sy, sz, best, found);
                     if (t != Double.POSITIVE_INFINITY && wins(t, e, best, bestEntry)) {
                         best = t;
                         bestEntry = e;
@@ -316,10 +391,10 @@ public final class TriangleBvh {
         double okz = Watertight.axis(kz, ox, oy, oz);
         WideBvh bvh = wide;
         if (bvh.width == 4) {
-            return VectorWalk.walk4(this, bvh, order, vertices, positions, triangles, ox, oy, oz, ix, iy, iz, kx, ky,
+            return VectorWalk.walk4(this, bvh, order, corners, vertices, positions, triangles, ox, oy, oz, ix, iy, iz, kx, ky,
                     kz, okx, oky, okz, sx, sy, sz, maxDistance, anyHit, cost, stacks);
         }
-        return VectorWalk.walk8(this, bvh, order, vertices, positions, triangles, ox, oy, oz, ix, iy, iz, kx, ky,
+        return VectorWalk.walk8(this, bvh, order, corners, vertices, positions, triangles, ox, oy, oz, ix, iy, iz, kx, ky,
                 kz, okx, oky, okz, sx, sy, sz, maxDistance, anyHit, cost, stacks);
     }
 

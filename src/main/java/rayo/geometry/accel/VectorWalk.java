@@ -72,7 +72,7 @@ public final class VectorWalk {
      * into the last slot entered (the smallest box, {@link WideBvh}) and pushes the others in
      * slot order, as before.
      */
-    static double walk4(TriangleBvh mesh, WideBvh bvh, int[] order, long[] corners, double[][] pos, int[][] tris,
+    static double walk4(TriangleBvh mesh, WideBvh bvh, int[] order, double[] copy, long[] corners, double[][] pos, int[][] tris,
             double ox, double oy, double oz, double ix, double iy, double iz, int kx, int ky, int kz, double okx,
             double oky, double okz, double sx, double sy, double sz, double maxDistance, boolean anyHit, int[] cost,
             TraversalStack stacks) {
@@ -134,7 +134,14 @@ public final class VectorWalk {
                 // The same leaf loop as TriangleBvh's 8-wide walk: each walk keeps its own copy inline, for the JIT.
                 for (int k = WideBvh.leafFirst(child), end = k + WideBvh.leafCount(child); k < end; k++) {
                     int e = order[k], a, b, c;
-                    if (corners != null) {
+                    double[] p;
+                    if (copy != null) {
+                        p = copy;
+                        a = 9 * k;
+                        b = a + 3;
+                        c = a + 6;
+                    } else if (corners != null) {
+                        p = pos[e >>> sh];
                         long v = corners[k];
                         a = 3 * (int) (v & TriangleBvh.VERTEX_MASK);
                         b = 3 * (int) (v >>> TriangleBvh.VERTEX_BITS & TriangleBvh.VERTEX_MASK);
@@ -142,13 +149,13 @@ public final class VectorWalk {
                     } else {
                         int[] tri = tris[e >>> sh];
                         int i = 3 * (e & m);
+                        p = pos[e >>> sh];
                         a = 3 * tri[i];
                         b = 3 * tri[i + 1];
                         c = 3 * tri[i + 2];
                     }
                     tested++;
-                    double t = Watertight.intersect(pos[e >>> sh], a, b, c, kx, ky, kz, okx, oky, okz, sx, sy, sz,
-                            best, found);
+                    double t = Watertight.intersect(p, a, b, c, kx, ky, kz, okx, oky, okz, sx, sy, sz, best, found);
                     if (t != Double.POSITIVE_INFINITY && TriangleBvh.wins(t, e, best, bestEntry)) {
                         best = t;
                         bestEntry = e;
@@ -191,7 +198,7 @@ public final class VectorWalk {
      * JVM on a noisy host (a second copy of the old walk moved by up to 17 % in the same runs);
      * the same on shadow segments.
      */
-    static double walk8(TriangleBvh mesh, WideBvh bvh, int[] order, long[] corners, double[][] pos, int[][] tris,
+    static double walk8(TriangleBvh mesh, WideBvh bvh, int[] order, double[] copy, long[] corners, double[][] pos, int[][] tris,
             double ox, double oy, double oz, double ix, double iy, double iz, int kx, int ky, int kz, double okx,
             double oky, double okz, double sx, double sy, double sz, double maxDistance, boolean anyHit, int[] cost,
             TraversalStack stacks) {
@@ -260,7 +267,14 @@ public final class VectorWalk {
                 // The same leaf loop as walk4's: each walk keeps its own copy inline, for the JIT.
                 for (int k = WideBvh.leafFirst(child), end = k + WideBvh.leafCount(child); k < end; k++) {
                     int e = order[k], a, b, c;
-                    if (corners != null) {
+                    double[] p;
+                    if (copy != null) {
+                        p = copy;
+                        a = 9 * k;
+                        b = a + 3;
+                        c = a + 6;
+                    } else if (corners != null) {
+                        p = pos[e >>> sh];
                         long v = corners[k];
                         a = 3 * (int) (v & TriangleBvh.VERTEX_MASK);
                         b = 3 * (int) (v >>> TriangleBvh.VERTEX_BITS & TriangleBvh.VERTEX_MASK);
@@ -268,13 +282,13 @@ public final class VectorWalk {
                     } else {
                         int[] tri = tris[e >>> sh];
                         int i = 3 * (e & m);
+                        p = pos[e >>> sh];
                         a = 3 * tri[i];
                         b = 3 * tri[i + 1];
                         c = 3 * tri[i + 2];
                     }
                     tested++;
-                    double t = Watertight.intersect(pos[e >>> sh], a, b, c, kx, ky, kz, okx, oky, okz, sx, sy, sz,
-                            best, found);
+                    double t = Watertight.intersect(p, a, b, c, kx, ky, kz, okx, oky, okz, sx, sy, sz, best, found);
                     if (t != Double.POSITIVE_INFINITY && TriangleBvh.wins(t, e, best, bestEntry)) {
                         best = t;
                         bestEntry = e;
