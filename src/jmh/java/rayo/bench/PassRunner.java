@@ -23,12 +23,16 @@ public final class PassRunner {
 
     /**
      * Loads {@code obj} and the raybench ray files, and runs one query of each kind, so that
-     * the walk's classes are initialised while the caller's system properties are set.
+     * the walk's classes are initialised while the caller's system properties are set; with
+     * {@code -Drayo.bench.copyCorners=true} the scene is built with its corners copied into the
+     * leaves ({@link Scene.Builder#copyCornersIntoLeaves}).
      *
      * @throws java.io.IOException if a file cannot be read
      */
     public PassRunner(String obj, String[] rayFiles) throws java.io.IOException {
-        scene = Scene.load(Path.of(obj));
+        Scene loaded = Scene.load(Path.of(obj));
+        scene = Boolean.getBoolean("rayo.bench.copyCorners") ? loaded.toBuilder().copyCornersIntoLeaves(true).build()
+                : loaded;
         sets = new Ray[rayFiles.length][];
         for (int i = 0; i < rayFiles.length; i++) {
             sets[i] = RayBench.readRays(Path.of(rayFiles[i]));

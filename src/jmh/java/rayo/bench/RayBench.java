@@ -25,9 +25,12 @@ import rayo.scene.Scene;
  *
  * <pre>
  * java -cp target/benchmarks.jar rayo.bench.RayBench [--reps N] [--warmup N] [--threads N] [--pairs N]
- *      [--result-dir DIR] [--query intersect|hitDistance|intersects] [--cost]
+ *      [--result-dir DIR] [--query intersect|hitDistance|intersects] [--cost] [--copy-corners]
  *      [--embree PATH/embree_ref [--embree-pairs N]] SCENE.obj RAYS.rays...
  * </pre>
+ *
+ * {@code --copy-corners} builds the scene with its triangles' corners copied into the tree's
+ * leaves ({@link rayo.scene.Scene.Builder#copyCornersIntoLeaves}).
  *
  * For each ray file it times {@code intersect} (the full {@link CollisionData}),
  * {@code hitDistance} and {@code intersects} (any hit), on one thread and on
@@ -52,7 +55,7 @@ public final class RayBench {
     public static void main(String[] args) throws Exception {
         int reps = 5, warmup = 3, threads = 2, pairs = 9, embreePairs = 9;
         Path embree = null;
-        boolean costOnly = false;
+        boolean costOnly = false, copyCorners = false;
         String only = null;
         Path resultDir = null;
         List<String> files = new ArrayList<>();
@@ -64,6 +67,7 @@ public final class RayBench {
                 case "--threads" -> threads = count(args, ++i, 1);
                 case "--result-dir" -> resultDir = Path.of(value(args, ++i));
                 case "--cost" -> costOnly = true;
+                case "--copy-corners" -> copyCorners = true;
                 case "--query" -> only = value(args, ++i);
                 case "--embree" -> embree = Path.of(value(args, ++i));
                 case "--embree-pairs" -> embreePairs = count(args, ++i, 1);
@@ -72,7 +76,7 @@ public final class RayBench {
         }
         if (files.size() < 2) {
             System.err.println("usage: RayBench [--reps N] [--warmup N] [--threads N] [--pairs N] [--result-dir DIR]"
-                    + " [--query Q] [--cost] [--embree PATH [--embree-pairs N]] SCENE.obj RAYS...");
+                    + " [--query Q] [--cost] [--copy-corners] [--embree PATH [--embree-pairs N]] SCENE.obj RAYS...");
             System.exit(2);
         }
         String wanted = only;
@@ -84,11 +88,13 @@ public final class RayBench {
                     + " ../shared/tools/raybench/build.sh)");
         }
         long t0 = System.nanoTime();
-        Scene scene = Scene.load(Path.of(files.get(0)));
+        Scene loaded = Scene.load(Path.of(files.get(0)));
+        Scene scene = copyCorners ? loaded.toBuilder().copyCornersIntoLeaves(true).build() : loaded;
         System.out.printf(Locale.ROOT, "scene %s: %d objects, %d triangles, loaded and built in %.0f ms (java %s)%n",
                 files.get(0), scene.getObjectCount(), scene.getTriangleCount(), (System.nanoTime() - t0) / 1e6,
                 System.getProperty("java.version"));
-        System.out.println("walk: " + rayo.geometry.Acceleration.describe());
+        System.out.println("walk: " + rayo.geometry.Acceleration.describe()
+                + (scene.copiesCornersIntoLeaves() ? "; corners copied into the leaves" : ""));
         for (String file : files.subList(1, files.size())) {
             Path path = Path.of(file);
             Ray[] rays = readRays(path);

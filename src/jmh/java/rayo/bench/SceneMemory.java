@@ -20,7 +20,9 @@ import rayo.scene.SceneObject;
  *
  * <p>Run: {@code java -Djdk.attach.allowAttachSelf=true -Djol.magicFieldOffset=true -cp target/benchmarks.jar rayo.bench.SceneMemory}
  * (the first flag lets JOL read the JVM's layout, the second lets it measure records); add
- * {@code --add-modules jdk.incubator.vector} for the wide trees of the vector walk.
+ * {@code --add-modules jdk.incubator.vector} for the wide trees of the vector walk, and the
+ * argument {@code --copy-corners} for a scene built with its corners copied into the leaves
+ * ({@link Scene.Builder#copyCornersIntoLeaves}).
  */
 public final class SceneMemory {
 
@@ -29,6 +31,9 @@ public final class SceneMemory {
 
     public static void main(String[] args) {
         Scene scene = LectureFixture.scene();
+        if (java.util.Arrays.asList(args).contains("--copy-corners")) {
+            scene = scene.toBuilder().copyCornersIntoLeaves(true).build();
+        }
         Map<Mesh, Boolean> meshes = new IdentityHashMap<>();
         long triangles = 0;
         for (SceneObject object : scene.getObjects()) {
@@ -43,7 +48,8 @@ public final class SceneMemory {
         String footprint = meshLayout.toFootprint();
         System.out.println(footprint.substring(footprint.indexOf("footprint:") + "footprint:".length()).strip());
         System.out.printf("%d objects, %d meshes, %,d triangles%n", scene.getObjectCount(), meshes.size(), triangles);
-        System.out.printf("walk: %s%n", rayo.geometry.Acceleration.describe());
+        System.out.printf("walk: %s%s%n", rayo.geometry.Acceleration.describe(),
+                scene.copiesCornersIntoLeaves() ? "; corners copied into the leaves" : "");
         System.out.printf("meshes alone (their own hierarchies are built only if queried alone): %,d bytes = %.1f bytes"
                 + " per triangle%n", meshBytes, (double) meshBytes / triangles);
         System.out.printf("whole scene (meshes, the one tree over their triangles, the tree of objects, object names):"
