@@ -2,11 +2,14 @@
 # rayo against Embree 3 on the lecture-scale scene, minutes apart on the same files (issue 9).
 # Needs ../shared/tools/raybench (Embree's side: apt-get install -y libembree-dev g++).
 # Usage: scripts/embree-side-by-side.sh [OUT]   (default OUT = target/side-by-side)
+#   RAYO_ARGS=--copy-corners scripts/embree-side-by-side.sh OUT   times the scene built with its
+#   corners copied into the leaves (Scene.Builder.copyCornersIntoLeaves), on every rayo run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 RAYBENCH=../shared/tools/raybench
 OUT=${1:-target/side-by-side}
 JDK25=${JDK25:-/usr/lib/jvm/temurin-25-jdk-amd64/bin/java}
+RAYO_ARGS=${RAYO_ARGS:-}
 mkdir -p "$OUT"
 [ -f scenes/lecture/lecture.obj ] || mvn -q compile exec:java@lecture-scene
 [ -f "$OUT/rays/lecture.primary.rays" ] || python3 "$RAYBENCH/make_rays.py" scenes/lecture/lecture.obj "$OUT/rays" \
@@ -22,7 +25,7 @@ VECTOR="--add-modules jdk.incubator.vector"
 HEAP="-Xms8g -Xmx8g -XX:+AlwaysPreTouch"
 # --embree: after each set's own passes, interleaved pairs with Embree (rayo.bench.EmbreePairs).
 PAIRS="--embree $RAYBENCH/build/embree_ref"
-java $VECTOR $HEAP -cp target/benchmarks.jar rayo.bench.RayBench $PAIRS scenes/lecture/lecture.obj $SETS | tee "$OUT/rayo-jdk17.txt"
+java $VECTOR $HEAP -cp target/benchmarks.jar rayo.bench.RayBench $RAYO_ARGS $PAIRS scenes/lecture/lecture.obj $SETS | tee "$OUT/rayo-jdk17.txt"
 for s in primary random; do
     python3 "$RAYBENCH/compare_results.py" "$OUT/rays/lecture.$s.embree.result" "$OUT/rays/lecture.$s.rayo.result" \
         --rays "$OUT/rays/lecture.$s.rays" | tee "$OUT/compare-$s.txt"
@@ -30,12 +33,12 @@ done
 python3 "$RAYBENCH/compare_results.py" "$OUT/rays/lecture.shadow.embree.result" "$OUT/rays/lecture.shadow.rayo.result" \
     --occlusion | tee "$OUT/compare-shadow.txt"
 if [ -x "$JDK25" ]; then
-    "$JDK25" $VECTOR $HEAP -cp target/benchmarks.jar rayo.bench.RayBench $PAIRS scenes/lecture/lecture.obj $SETS \
+    "$JDK25" $VECTOR $HEAP -cp target/benchmarks.jar rayo.bench.RayBench $RAYO_ARGS $PAIRS scenes/lecture/lecture.obj $SETS \
         | tee "$OUT/rayo-jdk25.txt"
 fi
 # What runs without the flag: the binary tree and scalar box tests (results checked too).
 mkdir -p "$OUT/scalar"
-java $HEAP -cp target/benchmarks.jar rayo.bench.RayBench --result-dir "$OUT/scalar" scenes/lecture/lecture.obj $SETS \
+java $HEAP -cp target/benchmarks.jar rayo.bench.RayBench $RAYO_ARGS --result-dir "$OUT/scalar" scenes/lecture/lecture.obj $SETS \
     | tee "$OUT/rayo-jdk17-scalar.txt"
 for s in primary random; do
     python3 "$RAYBENCH/compare_results.py" "$OUT/rays/lecture.$s.embree.result" "$OUT/scalar/lecture.$s.rayo.result" \
