@@ -32,7 +32,7 @@ import rayo.image.ToneMap;
  *
  * <pre>
  * render [SCENE] [-o FILE.png] [--width N] [--height N] [--mode shaded|normals|depth|cost] [--threads N]
- *        [--allow-root DIR]… …
+ *        [--allow-root DIR]… [--copy-corners] …
  * </pre>
  * ({@code mvn -q compile exec:java} runs it with no arguments: {@code scenes/showcase.json}
  * to {@code showcase.png}). It prints the timing line of {@link RenderStats#summary()} on
@@ -97,6 +97,11 @@ public final class Render implements Callable<Integer> {
             description = "A folder the scene's mesh files may also be in (repeatable); by default they must be"
                     + " inside the scene file's own folder tree.")
     private List<Path> allowRoots = new ArrayList<>();
+
+    @Option(names = "--copy-corners",
+            description = "Copy the meshes' triangle corners into the scene tree's leaves: faster where rays wait on"
+                    + " memory, about twice the scene's memory; the picture does not change.")
+    private boolean copyCorners;
 
     @Option(names = "--no-progress", description = "Do not show the progress bar (shown only in a terminal anyway).")
     private boolean noProgress;
@@ -165,7 +170,8 @@ public final class Render implements Callable<Integer> {
             throw new ParameterException(spec.commandLine(), "--output must name a .png file, not " + target);
         }
         checkWritable(target);
-        Scene loaded = load(scene);
+        Scene read = load(scene);
+        Scene loaded = copyCorners ? read.toBuilder().copyCornersIntoLeaves(true).build() : read;
 
         Rendering rendering;
         if (!noProgress && System.console() != null) {

@@ -78,6 +78,26 @@ class RenderCommandTest {
     }
 
     @Test
+    void copyCornersGivesTheSamePicture() throws IOException {
+        Path compact = dir.resolve("compact.png"), copied = dir.resolve("copied.png");
+        String knot = "scenes/meshes/knot.obj";
+        Run a = run(SceneLoader.standard(), knot, "-o", compact.toString(), "--width", "48", "--height", "36");
+        Run b = run(SceneLoader.standard(), knot, "-o", copied.toString(), "--width", "48", "--height", "36",
+                "--copy-corners");
+        assertEquals(0, a.code(), a.err());
+        assertEquals(0, b.code(), b.err());
+        BufferedImage x = ImageIO.read(compact.toFile()), y = ImageIO.read(copied.toFile());
+        java.util.Set<Integer> colours = new java.util.HashSet<>();
+        for (int j = 0; j < 36; j++) {
+            for (int i = 0; i < 48; i++) {
+                assertEquals(x.getRGB(i, j), y.getRGB(i, j), "pixel " + i + ", " + j);
+                colours.add(x.getRGB(i, j));
+            }
+        }
+        assertTrue(colours.size() > 10, "the knot is in the picture: " + colours.size() + " colours");
+    }
+
+    @Test
     void costModePrintsTheMeanAndMaximum() throws IOException {
         Run run = run(CODE_SCENE, sceneFile().toString(), "-o", dir.resolve("c.png").toString(), "--width", "16",
                 "--height", "12", "--mode", "COST");
