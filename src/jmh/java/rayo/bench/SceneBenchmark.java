@@ -8,6 +8,7 @@ import org.openjdk.jmh.annotations.Measurement;
 import org.openjdk.jmh.annotations.Mode;
 import org.openjdk.jmh.annotations.OperationsPerInvocation;
 import org.openjdk.jmh.annotations.OutputTimeUnit;
+import org.openjdk.jmh.annotations.Param;
 import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
@@ -30,6 +31,9 @@ import rayo.scene.Scene;
  * <p>The heap is committed and touched at start-up ({@code -Xms4g -XX:+AlwaysPreTouch}): in a
  * heap that grows while it is measured, {@code intersect}'s 64 bytes a query land on pages the
  * kernel has to fault in, and its iterations fell to a fifth at random (stop 12).
+ *
+ * <p>{@code -p copyCorners=false,true} times the scene as it is built by default and with its
+ * triangles' corners copied into the tree's leaves ({@link Scene.Builder#copyCornersIntoLeaves}).
  */
 @State(Scope.Benchmark)
 @BenchmarkMode(Mode.Throughput)
@@ -39,6 +43,10 @@ import rayo.scene.Scene;
 @Measurement(iterations = 6, time = 2)
 public class SceneBenchmark {
 
+    /** Whether the scene is built with its corners copied into the leaves (off by default, as in the library). */
+    @Param({"false"})
+    public boolean copyCorners;
+
     Scene scene;
     Ray[] camera;
     Ray[] incoherent;
@@ -47,7 +55,8 @@ public class SceneBenchmark {
 
     @Setup
     public void setUp() {
-        scene = LectureFixture.scene();
+        scene = copyCorners ? LectureFixture.scene().toBuilder().copyCornersIntoLeaves(true).build()
+                : LectureFixture.scene();
         camera = LectureFixture.cameraRays(scene);
         incoherent = LectureFixture.incoherentRays(scene);
         shadow = LectureFixture.shadowRays(scene, camera);
