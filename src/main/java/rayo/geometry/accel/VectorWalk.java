@@ -131,7 +131,8 @@ public final class VectorWalk {
                     continue;
                 }
             } else {
-                // The same leaf loop as TriangleBvh's 8-wide walk: each walk keeps its own copy inline, for the JIT.
+                // The same leaf loop as walk8's (and, without the packed indices, the binary walk's): each walk keeps
+                // its own copy inline, for the JIT (the loop as a method of its own: within the spread, stop 16).
                 for (int k = WideBvh.leafFirst(child), end = k + WideBvh.leafCount(child); k < end; k++) {
                     int e = order[k], a, b, c;
                     double[] p;
