@@ -94,10 +94,11 @@ public final class Scene {
     }
 
     /**
-     * Whether this scene's tree holds its own copy of the triangles' corners
-     * ({@link Builder#copyCornersIntoLeaves}).
+     * Whether this scene was built with {@link Builder#copyCornersIntoLeaves}: its one tree then
+     * holds its own copy of the corners of the meshes placed as they are (a scene with none,
+     * only instances and other shapes, has nothing to copy).
      *
-     * @return true when the corners were copied into the leaves
+     * @return true when the builder asked for the corners in the leaves
      */
     public boolean copiesCornersIntoLeaves() {
         return copiesCorners;

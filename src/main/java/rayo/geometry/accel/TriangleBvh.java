@@ -120,7 +120,7 @@ public final class TriangleBvh {
         return copy;
     }
 
-    /** Whether the corners of {@code triangles} triangles fit one array of nine doubles each, as the leaves' copy holds them. */
+    /** Whether the corners of {@code triangles} triangles fit one array, nine doubles each, as the leaves' copy holds them. */
     public static boolean cornersFit(long triangles) {
         return triangles >= 0 && triangles <= Integer.MAX_VALUE / 9;
     }
@@ -391,11 +391,11 @@ public final class TriangleBvh {
         double okz = Watertight.axis(kz, ox, oy, oz);
         WideBvh bvh = wide;
         if (bvh.width == 4) {
-            return VectorWalk.walk4(this, bvh, order, corners, vertices, positions, triangles, ox, oy, oz, ix, iy, iz, kx, ky,
-                    kz, okx, oky, okz, sx, sy, sz, maxDistance, anyHit, cost, stacks);
+            return VectorWalk.walk4(this, bvh, order, corners, vertices, positions, triangles, ox, oy, oz, ix, iy, iz,
+                    kx, ky, kz, okx, oky, okz, sx, sy, sz, maxDistance, anyHit, cost, stacks);
         }
-        return VectorWalk.walk8(this, bvh, order, corners, vertices, positions, triangles, ox, oy, oz, ix, iy, iz, kx, ky,
-                kz, okx, oky, okz, sx, sy, sz, maxDistance, anyHit, cost, stacks);
+        return VectorWalk.walk8(this, bvh, order, corners, vertices, positions, triangles, ox, oy, oz, ix, iy, iz,
+                kx, ky, kz, okx, oky, okz, sx, sy, sz, maxDistance, anyHit, cost, stacks);
     }
 
     /**

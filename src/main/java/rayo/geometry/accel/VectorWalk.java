@@ -72,8 +72,8 @@ public final class VectorWalk {
      * into the last slot entered (the smallest box, {@link WideBvh}) and pushes the others in
      * slot order, as before.
      */
-    static double walk4(TriangleBvh mesh, WideBvh bvh, int[] order, double[] copy, long[] corners, double[][] pos, int[][] tris,
-            double ox, double oy, double oz, double ix, double iy, double iz, int kx, int ky, int kz, double okx,
+    static double walk4(TriangleBvh mesh, WideBvh bvh, int[] order, double[] copy, long[] corners, double[][] pos,
+            int[][] tris, double ox, double oy, double oz, double ix, double iy, double iz, int kx, int ky, int kz, double okx,
             double oky, double okz, double sx, double sy, double sz, double maxDistance, boolean anyHit, int[] cost,
             TraversalStack stacks) {
         int nx = bvh.nearX(ix), ny = bvh.nearY(iy), nz = bvh.nearZ(iz);
@@ -199,8 +199,8 @@ public final class VectorWalk {
      * JVM on a noisy host (a second copy of the old walk moved by up to 17 % in the same runs);
      * the same on shadow segments.
      */
-    static double walk8(TriangleBvh mesh, WideBvh bvh, int[] order, double[] copy, long[] corners, double[][] pos, int[][] tris,
-            double ox, double oy, double oz, double ix, double iy, double iz, int kx, int ky, int kz, double okx,
+    static double walk8(TriangleBvh mesh, WideBvh bvh, int[] order, double[] copy, long[] corners, double[][] pos,
+            int[][] tris, double ox, double oy, double oz, double ix, double iy, double iz, int kx, int ky, int kz, double okx,
             double oky, double okz, double sx, double sy, double sz, double maxDistance, boolean anyHit, int[] cost,
             TraversalStack stacks) {
         int nx = bvh.nearX(ix), ny = bvh.nearY(iy), nz = bvh.nearZ(iz);
