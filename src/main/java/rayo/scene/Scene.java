@@ -442,6 +442,9 @@ public final class Scene {
          * is there. The answers are the same bit for bit:
          * the same corners go through the same triangle test. It applies to the meshes placed as
          * they are (every object of an OBJ file); instanced meshes keep their own compact trees.
+         * For a file, {@code Scene.load(file).toBuilder().copyCornersIntoLeaves(true).build()}
+         * builds the scene's tree a second time (the first is thrown away: about 0.6 s more
+         * on the lecture scene's 465k triangles).
          *
          * @param copy whether to copy the corners into the tree's leaves
          * @return this builder
