@@ -116,6 +116,44 @@ public final class Aggregate {
                 asIs.stream().map(Mesh::degenerateFlags).toArray(long[][]::new), copyCornersIntoLeaves);
     }
 
+    /** {@code source} with {@code meshes} in place of its one tree over the meshes; everything else shared. */
+    private Aggregate(Aggregate source, TriangleBvh meshes) {
+        this.primitives = source.primitives;
+        this.unbounded = source.unbounded;
+        this.bvh = source.bvh;
+        this.meshObjects = source.meshObjects;
+        this.meshes = meshes;
+    }
+
+    /**
+     * This aggregate with the corners of its one tree's triangles copied into the leaves, or
+     * not ({@link #Aggregate(List, boolean)}), without building anything again: the hierarchies
+     * are shared, only the leaves' copy of the corners (or, without it, their packed vertex
+     * indices) is made. On the lecture scene (465k triangles) that takes tens of milliseconds
+     * where a new aggregate takes a second.
+     *
+     * @param copyCornersIntoLeaves whether the one tree over the meshes holds its own copy of
+     *     their triangles' corners, in leaf order
+     * @return an aggregate with the same primitives and the same answers bit for bit; this one
+     *     when it already has that setting (or has no meshes placed as they are)
+     * @throws IllegalArgumentException if the meshes have too many triangles for one copy of
+     *     their corners (more than {@code (2^31 − 1)/9})
+     */
+    public Aggregate withCornersCopiedIntoLeaves(boolean copyCornersIntoLeaves) {
+        TriangleBvh changed = meshes == null ? null : meshes.withCornersCopied(copyCornersIntoLeaves);
+        return changed == meshes ? this : new Aggregate(this, changed);
+    }
+
+    /**
+     * Whether the one tree over the meshes placed as they are holds a copy of their triangles'
+     * corners in its leaves ({@link #Aggregate(List, boolean)}).
+     *
+     * @return true when there is such a tree and it copies the corners
+     */
+    public boolean copiesCornersIntoLeaves() {
+        return meshes != null && meshes.copiesCorners();
+    }
+
     /**
      * The number of primitives, bounded and unbounded.
      *

@@ -41,14 +41,33 @@ public final class Scene {
 
     private Scene(Builder builder) {
         this.objects = builder.objects.toArray(new SceneObject[0]);
-        List<Primitive> primitives = new ArrayList<>(objects.length);
-        for (SceneObject object : objects) {
-            primitives.add(object.primitive());
+        Scene source = builder.source;
+        if (source != null && samePrimitives(source.objects, objects)) {
+            // toBuilder() with the objects as they were: the source's hierarchies serve as they are.
+            this.aggregate = source.aggregate.withCornersCopiedIntoLeaves(builder.copyCornersIntoLeaves);
+        } else {
+            List<Primitive> primitives = new ArrayList<>(objects.length);
+            for (SceneObject object : objects) {
+                primitives.add(object.primitive());
+            }
+            this.aggregate = new Aggregate(primitives, builder.copyCornersIntoLeaves);
         }
-        this.aggregate = new Aggregate(primitives, builder.copyCornersIntoLeaves);
         this.copiesCorners = builder.copyCornersIntoLeaves;
         this.camera = builder.camera;
         this.lights = List.copyOf(builder.lights);
+    }
+
+    /** Whether both arrays hold the same primitives (the same instances) in the same order: what the aggregate depends on. */
+    private static boolean samePrimitives(SceneObject[] a, SceneObject[] b) {
+        if (a.length != b.length) {
+            return false;
+        }
+        for (int i = 0; i < a.length; i++) {
+            if (a[i].primitive() != b[i].primitive()) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /**
@@ -108,7 +127,10 @@ public final class Scene {
      * A builder pre-filled with this scene's objects (in order), camera, lights and
      * {@link Builder#copyCornersIntoLeaves} setting, to make a scene with more:
      * {@code Scene.load(file).toBuilder().add(myTorus).build()}. The scene itself does not
-     * change; the objects are shared, not copied (they are immutable).
+     * change; the objects are shared, not copied (they are immutable). A scene built from the
+     * builder with the same objects (a new camera, new lights, another
+     * {@link Builder#copyCornersIntoLeaves} setting) shares this scene's hierarchies instead of
+     * building them again.
      *
      * @return a new builder holding everything this scene holds
      */
@@ -118,6 +140,7 @@ public final class Scene {
         builder.lights.addAll(lights);
         builder.camera = camera;
         builder.copyCornersIntoLeaves = copiesCorners;
+        builder.source = this;
         return builder;
     }
 
@@ -371,6 +394,8 @@ public final class Scene {
         private final List<PointLight> lights = new ArrayList<>();
         private Camera camera;
         private boolean copyCornersIntoLeaves;
+        /** The scene this builder was made from ({@link Scene#toBuilder}), whose hierarchies a build with the same primitives shares. */
+        private Scene source;
 
         private Builder() {
         }
@@ -442,9 +467,10 @@ public final class Scene {
          * is there. The answers are the same bit for bit:
          * the same corners go through the same triangle test. It applies to the meshes placed as
          * they are (every object of an OBJ file); instanced meshes keep their own compact trees.
-         * For a file, {@code Scene.load(file).toBuilder().copyCornersIntoLeaves(true).build()}
-         * builds the scene's tree a second time (the first is thrown away: about 0.6 s more
-         * on the lecture scene's 465k triangles).
+         * For a file, {@code Scene.load(file).toBuilder().copyCornersIntoLeaves(true).build()}:
+         * with the same objects the new scene shares the loaded one's trees and only copies the
+         * corners (about 0.1 s on the lecture scene's 465k triangles, where building the trees
+         * takes about a second; see {@link Scene#toBuilder}).
          *
          * @param copy whether to copy the corners into the tree's leaves
          * @return this builder

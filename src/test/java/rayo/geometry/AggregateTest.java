@@ -110,4 +110,52 @@ class AggregateTest {
         assertTrue(geometry == b.triangleArray());
         assertEquals(Double.POSITIVE_INFINITY, tree.walk(0.3, 0.4, 5, 0, 0, 1, 1 / 0.0, 1 / 0.0, 1, Double.POSITIVE_INFINITY, true, null, stacks));
     }
+
+    @Test
+    void theCornersGoInAndOutOfTheLeavesWithoutASecondBuild() {
+        Mesh a = TestMeshes.sphere(6, 12, 1);
+        Mesh b = TestMeshes.grid(4, (i, j) -> 0.3 * i * j);
+        TriangleBvh tree = TriangleBvh.build(new double[][] {a.positionArray(), b.positionArray()},
+                new int[][] {a.triangleArray(), b.triangleArray()}, new long[][] {a.degenerateFlags(), b.degenerateFlags()});
+        TriangleBvh withCopy = tree.withCornersCopied(true);
+        assertTrue(withCopy.copiesCorners());
+        assertTrue(withCopy.nodes() == tree.nodes(), "the same tree, not built again");
+        assertTrue(tree.withCornersCopied(false) == tree, "already so: itself");
+        assertFalse(withCopy.withCornersCopied(false).copiesCorners());
+        assertTrue(withCopy.withCornersCopied(false).nodes() == tree.nodes());
+
+        Aggregate compact = new Aggregate(List.of(a, b, new Sphere(0.5, Transform.translation(new Vector3(1.5, 0, 0)))));
+        Aggregate derived = compact.withCornersCopiedIntoLeaves(true);
+        Aggregate built = new Aggregate(List.of(a, b, compact.get(2)), true);
+        assertFalse(compact.copiesCornersIntoLeaves());
+        assertTrue(derived.copiesCornersIntoLeaves());
+        assertTrue(compact.withCornersCopiedIntoLeaves(false) == compact);
+        assertTrue(derived.withCornersCopiedIntoLeaves(true) == derived);
+        assertFalse(derived.withCornersCopiedIntoLeaves(false).copiesCornersIntoLeaves());
+        assertEquals(built.toString(), derived.toString());
+        Aggregate noMeshes = new Aggregate(List.of(new Sphere(1)));
+        assertTrue(noMeshes.withCornersCopiedIntoLeaves(true) == noMeshes, "nothing to copy");
+        assertFalse(noMeshes.copiesCornersIntoLeaves());
+
+        java.util.SplittableRandom r = new java.util.SplittableRandom(9);
+        int hits = 0;
+        for (int i = 0; i < 2000; i++) {
+            Ray ray = new Ray(new Vector3(4 * r.nextDouble() - 2, 4 * r.nextDouble() - 2, 4 * r.nextDouble() - 2),
+                    new Vector3(r.nextDouble() - 0.5, r.nextDouble() - 0.5, r.nextDouble() - 0.5));
+            CollisionData x = built.intersect(ray), y = derived.intersect(ray), z = compact.intersect(ray);
+            assertEquals(x.getT(), y.getT(), "ray " + i);
+            assertEquals(z.getT(), y.getT(), "ray " + i);
+            if (x.isHit()) {
+                hits++;
+                assertEquals(x.getObjectIndex(), y.getObjectIndex(), "ray " + i);
+                assertEquals(x.hasBarycentrics(), y.hasBarycentrics(), "ray " + i);
+                if (x.hasBarycentrics()) {
+                    assertEquals(x.getTriangleIndex(), y.getTriangleIndex(), "ray " + i);
+                }
+                assertEquals(x.getNormal(), y.getNormal(), "ray " + i);
+            }
+            assertEquals(built.intersects(ray), derived.intersects(ray), "ray " + i);
+        }
+        assertTrue(hits > 400, hits + " of 2000 rays hit: too few to compare");
+    }
 }

@@ -60,6 +60,42 @@ class SceneToBuilderTest {
     }
 
     @Test
+    void aLoadedSceneTakesTheCornersIntoItsLeavesWithTheSameAnswers() throws IOException {
+        // A loaded scene (its meshes share one tree, a plane and spheres beside it) switched to
+        // the corners in the leaves through toBuilder, which keeps its trees, against the same
+        // objects built afresh with the setting.
+        Scene loaded = Scene.load(Path.of("scenes/showcase.json"));
+        Scene switched = loaded.toBuilder().copyCornersIntoLeaves(true).build();
+        Scene.Builder fresh = Scene.builder().copyCornersIntoLeaves(true);
+        for (int i = 0; i < loaded.getObjectCount(); i++) {
+            fresh.add(loaded.getObject(i));
+        }
+        Scene built = fresh.build();
+        assertTrue(switched.copiesCornersIntoLeaves());
+        assertFalse(switched.toBuilder().copyCornersIntoLeaves(false).build().copiesCornersIntoLeaves());
+        assertSame(loaded.getCamera().orElseThrow(), switched.getCamera().orElseThrow());
+        java.util.SplittableRandom r = new java.util.SplittableRandom(11);
+        Vector3 eye = loaded.getCamera().orElseThrow().getPosition();
+        int hits = 0;
+        for (int i = 0; i < 3000; i++) {
+            Ray ray = new Ray(eye, new Vector3(r.nextDouble() - 0.5, r.nextDouble() - 0.5, r.nextDouble() - 0.5));
+            CollisionData x = built.intersect(ray), y = switched.intersect(ray), z = loaded.intersect(ray);
+            assertEquals(x.getT(), y.getT(), "ray " + i);
+            assertEquals(z.getT(), y.getT(), "ray " + i);
+            if (x.isHit()) {
+                hits++;
+                assertEquals(x.getObjectIndex(), y.getObjectIndex(), "ray " + i);
+                assertEquals(x.hasBarycentrics(), y.hasBarycentrics(), "ray " + i);
+                if (x.hasBarycentrics()) {
+                    assertEquals(x.getTriangleIndex(), y.getTriangleIndex(), "ray " + i);
+                }
+            }
+            assertEquals(built.intersects(ray), switched.intersects(ray), "ray " + i);
+        }
+        assertTrue(hits > 300, hits + " of 3000 rays hit: too few to compare");
+    }
+
+    @Test
     void aBuilderFromAnEmptySceneIsEmptyAndBuildersAreIndependent() {
         Scene empty = Scene.builder().build();
         Scene.Builder a = empty.toBuilder();

@@ -120,6 +120,21 @@ public final class TriangleBvh {
         return copy;
     }
 
+    /**
+     * This hierarchy with the triangles' corners copied into its leaves, or not: the same trees
+     * and leaf order (shared, they are immutable), only the leaves' copy of the corners or the
+     * packed vertex indices made anew, so a scene can change the setting without a second
+     * build. This hierarchy itself when it already has that setting.
+     *
+     * @param copy whether the leaves hold a copy of the corners
+     * @return a hierarchy that walks the same trees and gives the same answers bit for bit
+     * @throws IllegalArgumentException if {@code copy} and the corners do not fit one array
+     */
+    public TriangleBvh withCornersCopied(boolean copy) {
+        return copy == copiesCorners() || order == null ? this
+                : new TriangleBvh(positions, triangles, shift, binary, wide, copy);
+    }
+
     /** Whether the corners of {@code triangles} triangles fit one array, nine doubles each, as the leaves' copy holds them. */
     public static boolean cornersFit(long triangles) {
         return triangles >= 0 && triangles <= Integer.MAX_VALUE / 9;
