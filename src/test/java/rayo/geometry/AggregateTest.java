@@ -79,15 +79,8 @@ class AggregateTest {
         for (int i = 0; i < 2000; i++) {
             Ray ray = new Ray(new Vector3(4 * r.nextDouble() - 2, 4 * r.nextDouble() - 2, 4 * r.nextDouble() - 2),
                     new Vector3(r.nextDouble() - 0.5, r.nextDouble() - 0.5, r.nextDouble() - 0.5));
-            CollisionData x = compact.intersect(ray), y = copied.intersect(ray);
-            assertEquals(x.getT(), y.getT(), "ray " + i);
-            assertEquals(x.isHit(), y.isHit(), "ray " + i);
-            if (x.isHit()) {
+            if (SameAnswers.assertSameHit(compact.intersect(ray), copied.intersect(ray), "ray " + i)) {
                 hits++;
-                assertEquals(x.getObjectIndex(), y.getObjectIndex(), "ray " + i);
-                assertEquals(x.getTriangleIndex(), y.getTriangleIndex(), "ray " + i);
-                assertEquals(x.getPoint(), y.getPoint(), "ray " + i);
-                assertEquals(x.getNormal(), y.getNormal(), "ray " + i);
             }
             assertEquals(compact.intersects(ray), copied.intersects(ray), "ray " + i);
         }
@@ -142,17 +135,10 @@ class AggregateTest {
         for (int i = 0; i < 2000; i++) {
             Ray ray = new Ray(new Vector3(4 * r.nextDouble() - 2, 4 * r.nextDouble() - 2, 4 * r.nextDouble() - 2),
                     new Vector3(r.nextDouble() - 0.5, r.nextDouble() - 0.5, r.nextDouble() - 0.5));
-            CollisionData x = built.intersect(ray), y = derived.intersect(ray), z = compact.intersect(ray);
-            assertEquals(x.getT(), y.getT(), "ray " + i);
-            assertEquals(z.getT(), y.getT(), "ray " + i);
-            if (x.isHit()) {
+            CollisionData y = derived.intersect(ray);
+            SameAnswers.assertSameHit(compact.intersect(ray), y, "ray " + i);
+            if (SameAnswers.assertSameHit(built.intersect(ray), y, "ray " + i)) {
                 hits++;
-                assertEquals(x.getObjectIndex(), y.getObjectIndex(), "ray " + i);
-                assertEquals(x.hasBarycentrics(), y.hasBarycentrics(), "ray " + i);
-                if (x.hasBarycentrics()) {
-                    assertEquals(x.getTriangleIndex(), y.getTriangleIndex(), "ray " + i);
-                }
-                assertEquals(x.getNormal(), y.getNormal(), "ray " + i);
             }
             assertEquals(built.intersects(ray), derived.intersects(ray), "ray " + i);
         }

@@ -10,6 +10,7 @@ import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import rayo.geometry.CollisionData;
 import rayo.geometry.Ray;
+import rayo.geometry.SameAnswers;
 import rayo.geometry.Sphere;
 import rayo.image.Color;
 import rayo.math.Transform;
@@ -79,16 +80,10 @@ class SceneToBuilderTest {
         int hits = 0;
         for (int i = 0; i < 3000; i++) {
             Ray ray = new Ray(eye, new Vector3(r.nextDouble() - 0.5, r.nextDouble() - 0.5, r.nextDouble() - 0.5));
-            CollisionData x = built.intersect(ray), y = switched.intersect(ray), z = loaded.intersect(ray);
-            assertEquals(x.getT(), y.getT(), "ray " + i);
-            assertEquals(z.getT(), y.getT(), "ray " + i);
-            if (x.isHit()) {
+            CollisionData y = switched.intersect(ray);
+            SameAnswers.assertSameHit(loaded.intersect(ray), y, "ray " + i);
+            if (SameAnswers.assertSameHit(built.intersect(ray), y, "ray " + i)) {
                 hits++;
-                assertEquals(x.getObjectIndex(), y.getObjectIndex(), "ray " + i);
-                assertEquals(x.hasBarycentrics(), y.hasBarycentrics(), "ray " + i);
-                if (x.hasBarycentrics()) {
-                    assertEquals(x.getTriangleIndex(), y.getTriangleIndex(), "ray " + i);
-                }
             }
             assertEquals(built.intersects(ray), switched.intersects(ray), "ray " + i);
         }
