@@ -129,8 +129,8 @@ public final class Aggregate {
      * This aggregate with the corners of its one tree's triangles copied into the leaves, or
      * not ({@link #Aggregate(List, boolean)}), without building anything again: the hierarchies
      * are shared, only the leaves' copy of the corners (or, without it, their packed vertex
-     * indices) is made. On the lecture scene (465k triangles) that takes tens of milliseconds
-     * where a new aggregate takes a second.
+     * indices) is made. On the lecture scene (465k triangles) that takes 12 ms where a new
+     * aggregate takes 463 ms (docs/benchmarks.md, stop 20).
      *
      * @param copyCornersIntoLeaves whether the one tree over the meshes holds its own copy of
      *     their triangles' corners, in leaf order
