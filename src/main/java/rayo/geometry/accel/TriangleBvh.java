@@ -124,7 +124,8 @@ public final class TriangleBvh {
      * This hierarchy with the triangles' corners copied into its leaves, or not: the same trees
      * and leaf order (shared, they are immutable), only the leaves' copy of the corners or the
      * packed vertex indices made anew, so a scene can change the setting without a second
-     * build. This hierarchy itself when it already has that setting.
+     * build. This hierarchy itself when it already has that setting, or has no triangle that
+     * can be hit (nothing to copy).
      *
      * @param copy whether the leaves hold a copy of the corners
      * @return a hierarchy that walks the same trees and gives the same answers bit for bit
