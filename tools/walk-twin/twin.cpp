@@ -14,10 +14,11 @@
 //   --copy     walks the leaves' copy of the corners (Scene.Builder.copyCornersIntoLeaves), not the
 //              packed vertex indices and the meshes' positions.
 //   --mode M   timing experiments, not exact: 1 the boxes tested in floats, 2 the same on the copy,
-//              3 boxes and triangles in floats (the copy rounded to floats).
+//              3 boxes and triangles in floats (the copy rounded to floats); and, exact, 4 (8-wide
+//              trees) the float box test made safe as in stop 21's walk8Float, on the copy.
 //   --embree-rounds N   (built with Embree) builds Embree's HIGH tree over the same triangles and
 //              times, per ray file, N rounds of: an Embree pass, one pass of each variant (exact,
-//              exact on the copy, modes 2 and 3), an Embree pass; prints each variant's median
+//              exact on the copy, modes 2 and 3, and 4 on an 8-wide tree), an Embree pass; prints each variant's median
 //              ratio to the mean of the two Embree passes around it. The ratios of passes seconds
 //              apart, in one process, are what a shared machine disturbs least.
 // -ffp-contract=off keeps the products unfused, as Java does, so that every t is rayo's double.
@@ -356,7 +357,7 @@ Hit walk4(const Tree& T, const Ray& r, int* stack, double* entries) {
 // entered next, the others pushed and sorted. FLOAT_BOXES: the boxes tested as eight floats in
 // one 256-bit operation (Embree's BVH8 on AVX2; timing only, not conservative); otherwise as
 // two four-double halves, exactly as rayo's 4-wide test.
-template <bool ANY_HIT, bool COPY, bool FLOAT_BOXES, bool FLOAT_TRIS>
+template <bool ANY_HIT, bool COPY, bool FLOAT_BOXES, bool FLOAT_TRIS, bool SAFE = false>
 Hit walk8(const Tree& T, const Ray& r, int* stack, double* entries) {
     double ox = r.ox, oy = r.oy, oz = r.oz, dx = r.dx, dy = r.dy, dz = r.dz;
     double ix = 1 / dx, iy = 1 / dy, iz = 1 / dz;
@@ -381,8 +382,20 @@ Hit walk8(const Tree& T, const Ray& r, int* stack, double* entries) {
     const __m256d vox = _mm256_set1_pd(ox), voy = _mm256_set1_pd(oy), voz = _mm256_set1_pd(oz);
     const __m256d vix = _mm256_set1_pd(ix), viy = _mm256_set1_pd(iy), viz = _mm256_set1_pd(iz);
     const __m256d exitScale = _mm256_set1_pd(EXIT_SCALE), zero = _mm256_setzero_pd();
+    // SAFE (rayo's stop-21 walk8Float, exact): sigma bounds the origin's rounding, carried by the
+    // rounded inverse; the exit is widened by S and an absolute slack, the cull rounded up.
+    double sigma = 0;
+    if (!std::isinf(ix)) sigma = std::max(sigma, std::fabs(ox * ix));
+    if (!std::isinf(iy)) sigma = std::max(sigma, std::fabs(oy * iy));
+    if (!std::isinf(iz)) sigma = std::max(sigma, std::fabs(oz * iz));
+    sigma = sigma * 0x1p-23 + 0x1p-124;
+    const float S = 1 + 0x1p-20f;
+    auto up = [](double x) { float f = float(x); return double(f) < x ? std::nextafter(f, INFINITY) : f; };
+    const __m256 safeScale = _mm256_set1_ps(S), exitSlack = _mm256_set1_ps(up(sigma * (1 + S) * (1 + 0x1p-20)));
+    const __m256 lowestExit = _mm256_set1_ps(-up(sigma));
+    auto safeCull = [&](double b) { return double(up(b * CULL_SCALE * S + sigma * (1 + 0x1p-20))); };
     double best = r.tmax;
-    double cull = best * CULL_SCALE;
+    double cull = SAFE ? safeCull(best) : best * CULL_SCALE;
     int bestEntry = -1, top = 0, child = 0;
     while (true) {
         if (child >= 0) {
@@ -399,10 +412,15 @@ Hit walk8(const Tree& T, const Ray& r, int* stack, double* entries) {
                     _mm256_min_ps(_mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(box + base + fx), fox), fix),
                                   _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(box + base + fy), foy), fiy)),
                     _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(box + base + fz), foz), fiz));
-                __m256 entered = _mm256_and_ps(
-                    _mm256_and_ps(_mm256_cmp_ps(t0, _mm256_mul_ps(t1, _mm256_set1_ps(1.0000003f)), _CMP_LE_OQ),
-                                  _mm256_cmp_ps(t0, _mm256_set1_ps(float(cull)), _CMP_LE_OQ)),
-                    _mm256_cmp_ps(t1, _mm256_setzero_ps(), _CMP_GE_OQ));
+                __m256 entered = SAFE
+                    ? _mm256_and_ps(
+                          _mm256_and_ps(_mm256_cmp_ps(t0, _mm256_add_ps(_mm256_mul_ps(t1, safeScale), exitSlack), _CMP_LE_OQ),
+                                        _mm256_cmp_ps(t0, _mm256_set1_ps(float(cull)), _CMP_LE_OQ)),
+                          _mm256_cmp_ps(t1, lowestExit, _CMP_GE_OQ))
+                    : _mm256_and_ps(
+                          _mm256_and_ps(_mm256_cmp_ps(t0, _mm256_mul_ps(t1, _mm256_set1_ps(1.0000003f)), _CMP_LE_OQ),
+                                        _mm256_cmp_ps(t0, _mm256_set1_ps(float(cull)), _CMP_LE_OQ)),
+                          _mm256_cmp_ps(t1, _mm256_setzero_ps(), _CMP_GE_OQ));
                 bits = _mm256_movemask_ps(entered);
                 if (bits) _mm256_store_ps(lanef, t0);
             } else {
@@ -485,7 +503,7 @@ Hit walk8(const Tree& T, const Ray& r, int* stack, double* entries) {
                     best = t;
                     bestEntry = e;
                     if (ANY_HIT) return {best, bestEntry};
-                    cull = best * CULL_SCALE;
+                    cull = SAFE ? safeCull(best) : best * CULL_SCALE;
                 }
             }
         }
@@ -500,13 +518,13 @@ Hit walk8(const Tree& T, const Ray& r, int* stack, double* entries) {
     }
 }
 
-template <bool ANY_HIT, bool COPY, bool FB = false, bool FT = false>
+template <bool ANY_HIT, bool COPY, bool FB = false, bool FT = false, bool SAFE = false>
 double pass(const Tree& T, const std::vector<Ray>& rays, std::vector<Hit>& out) {
     static int stack[544];
     static double entries[544];
     auto start = std::chrono::steady_clock::now();
     if (T.width == 8) {
-        for (size_t i = 0; i < rays.size(); i++) out[i] = walk8<ANY_HIT, COPY, FB, FT>(T, rays[i], stack, entries);
+        for (size_t i = 0; i < rays.size(); i++) out[i] = walk8<ANY_HIT, COPY, FB, FT, SAFE>(T, rays[i], stack, entries);
     } else {
         for (size_t i = 0; i < rays.size(); i++) out[i] = walk4<ANY_HIT, COPY, FB, FT>(T, rays[i], stack, entries);
     }
@@ -514,7 +532,8 @@ double pass(const Tree& T, const std::vector<Ray>& rays, std::vector<Hit>& out) 
     return double(rays.size()) / s.count();
 }
 
-int MODE = 0; // experiments: 1 float boxes, 2 float boxes + copy, 3 float boxes + float copy of the corners
+int MODE = 0; // experiments: 1 float boxes, 2 float boxes + copy, 3 float boxes + float copy of the corners,
+              // 4 (8-wide only) float boxes made safe (exact answers) + copy
 
 template <bool ANY_HIT>
 double timed(const Tree& T, bool copy, const std::vector<Ray>& rays, std::vector<Hit>& out, int reps) {
@@ -523,6 +542,7 @@ double timed(const Tree& T, bool copy, const std::vector<Ray>& rays, std::vector
         double rate = MODE == 1 ? pass<ANY_HIT, false, true>(T, rays, out)
                       : MODE == 2 ? pass<ANY_HIT, true, true>(T, rays, out)
                       : MODE == 3 ? pass<ANY_HIT, true, true, true>(T, rays, out)
+                      : MODE == 4 ? pass<ANY_HIT, true, true, false, true>(T, rays, out)
                       : copy ? pass<ANY_HIT, true>(T, rays, out) : pass<ANY_HIT, false>(T, rays, out);
         if (i > 0) rates.push_back(rate); // the first pass warms the caches
     }
@@ -608,14 +628,17 @@ double embreePass(const Embree& e, const std::vector<Ray>& rays, bool anyHit, st
     return double(rays.size()) / s.count();
 }
 
-// One pass of variant v (0 exact compact, 1 exact copied, 2 float boxes copied, 3 float boxes and triangles).
+// One pass of variant v (0 exact compact, 1 exact copied, 2 float boxes copied, 3 float boxes and triangles,
+// 4 float boxes made safe, copied: exact; 8-wide trees only, a 4-wide tree runs variant 2 there).
 double variantPass(int v, const Tree& T, const std::vector<Ray>& rays, bool anyHit, std::vector<Hit>& out) {
     if (anyHit) {
         return v == 0 ? pass<true, false>(T, rays, out) : v == 1 ? pass<true, true>(T, rays, out)
-               : v == 2 ? pass<true, true, true>(T, rays, out) : pass<true, true, true, true>(T, rays, out);
+               : v == 2 ? pass<true, true, true>(T, rays, out) : v == 3 ? pass<true, true, true, true>(T, rays, out)
+               : pass<true, true, true, false, true>(T, rays, out);
     }
     return v == 0 ? pass<false, false>(T, rays, out) : v == 1 ? pass<false, true>(T, rays, out)
-           : v == 2 ? pass<false, true, true>(T, rays, out) : pass<false, true, true, true>(T, rays, out);
+           : v == 2 ? pass<false, true, true>(T, rays, out) : v == 3 ? pass<false, true, true, true>(T, rays, out)
+           : pass<false, true, true, false, true>(T, rays, out);
 }
 
 void embreePairs(const Tree& T, const std::vector<std::string>& files, int rounds) {
@@ -626,26 +649,28 @@ void embreePairs(const Tree& T, const std::vector<std::string>& files, int round
                 int(rtcGetDeviceProperty(e.device, RTC_DEVICE_PROPERTY_VERSION_MAJOR)),
                 int(rtcGetDeviceProperty(e.device, RTC_DEVICE_PROPERTY_VERSION_MINOR)),
                 int(rtcGetDeviceProperty(e.device, RTC_DEVICE_PROPERTY_VERSION_PATCH)), built.count() * 1e3);
-    const char* names[4] = {"exact, packed indices (rayo's default)", "exact, corners copied (copyCornersIntoLeaves)",
-                            "float boxes, corners copied (timing only)", "float boxes and triangles (timing only)"};
+    const char* names[5] = {"exact, packed indices (rayo's default)", "exact, corners copied (copyCornersIntoLeaves)",
+                            "float boxes, corners copied (timing only)", "float boxes and triangles (timing only)",
+                            "float boxes made safe, corners copied (exact)"};
+    const int variants = T.width == 8 ? 5 : 4;
     for (const std::string& file : files) {
         std::vector<Ray> rays = readRays(file);
         std::string name = stem(file);
         bool shadow = name.size() > 7 && name.compare(name.size() - 7, 7, ".shadow") == 0;
         std::vector<Hit> hits(rays.size());
         std::vector<char> hit(rays.size());
-        std::vector<double> embree, ratio[4];
+        std::vector<double> embree, ratio[5];
         // Warm-up: one pass of each.
         embreePass(e, rays, shadow, hit);
-        for (int v = 0; v < 4; v++) variantPass(v, T, rays, shadow, hits);
+        for (int v = 0; v < variants; v++) variantPass(v, T, rays, shadow, hits);
         for (int r = 0; r < rounds; r++) {
             double before = embreePass(e, rays, shadow, hit);
-            double rate[4];
-            for (int v = 0; v < 4; v++) rate[v] = variantPass(v, T, rays, shadow, hits);
+            double rate[5];
+            for (int v = 0; v < variants; v++) rate[v] = variantPass(v, T, rays, shadow, hits);
             double after = embreePass(e, rays, shadow, hit);
             double ref = 0.5 * (before + after);
             embree.push_back(ref);
-            for (int v = 0; v < 4; v++) ratio[v].push_back(rate[v] / ref);
+            for (int v = 0; v < variants; v++) ratio[v].push_back(rate[v] / ref);
         }
         auto median = [](std::vector<double> x) {
             std::sort(x.begin(), x.end());
@@ -653,7 +678,7 @@ void embreePairs(const Tree& T, const std::vector<std::string>& files, int round
         };
         std::printf("rays %s: %zu, %s; Embree %s median %.2f Mrays/s\n", name.c_str(), rays.size(),
                     shadow ? "any hit" : "closest hit", shadow ? "rtcOccluded1" : "rtcIntersect1", median(embree) / 1e6);
-        for (int v = 0; v < 4; v++) {
+        for (int v = 0; v < variants; v++) {
             std::vector<double> x = ratio[v];
             std::sort(x.begin(), x.end());
             std::printf("  twin %-46s %.3f x Embree (%.3f .. %.3f)\n", names[v], median(ratio[v]), x.front(), x.back());
