@@ -7,6 +7,7 @@
 //   java --add-modules jdk.incubator.vector -cp target/benchmarks.jar rayo.bench.TreeExport [--width 8] SCENE.obj T.tree
 //   tools/walk-twin/build.sh     (target/walk-twin/twin; with Embree linked when libembree-dev is installed)
 //   target/walk-twin/twin [--copy] [--mode M] [--reps N] [--result-dir DIR] [--embree-rounds N] T.tree RAYS.rays...
+//   target/walk-twin/twin [--copy] --as-embree-ref T.tree [embree_ref's options] SCENE.obj RAYS.rays
 //
 // For each ray file it times the closest hit (t only, as rayo's hitDistance) or, for files named
 // *.shadow.rays, the any hit (as rayo's intersects), on one thread: the median of N passes after
@@ -15,12 +16,16 @@
 //              packed vertex indices and the meshes' positions.
 //   --mode M   timing experiments, not exact: 1 the boxes tested in floats, 2 the same on the copy,
 //              3 boxes and triangles in floats (the copy rounded to floats); and, exact, 4 (8-wide
-//              trees) the float box test made safe as in stop 21's walk8Float, on the copy.
+//              trees) the float box test made safe as in stop 21's walk8Float, on the copy (without
+//              its fallback to doubles for rays beyond the float range: the lecture sets have none).
 //   --embree-rounds N   (built with Embree) builds Embree's HIGH tree over the same triangles and
 //              times, per ray file, N rounds of: an Embree pass, one pass of each variant (exact,
 //              exact on the copy, modes 2 and 3, and 4 on an 8-wide tree), an Embree pass; prints each variant's median
 //              ratio to the mean of the two Embree passes around it. The ratios of passes seconds
 //              apart, in one process, are what a shared machine disturbs least.
+//   --as-embree-ref TREE   stands in for embree_ref in RayBench's interleaved pairs (as-embree-ref.sh):
+//              takes embree_ref's arguments, times TREE's closest and any hit on the one ray file and
+//              prints them as embree_ref's intersect1 and occluded1 lines.
 // -ffp-contract=off keeps the products unfused, as Java does, so that every t is rayo's double.
 #include <immintrin.h>
 #ifdef WITH_EMBREE
