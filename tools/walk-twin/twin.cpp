@@ -17,10 +17,11 @@
 //   --mode M   timing experiments, not exact: 1 the boxes tested in floats, 2 the same on the copy,
 //              3 boxes and triangles in floats (the copy rounded to floats); and, exact, 4 (8-wide
 //              trees) the float box test made safe as in stop 21's walk8Float, on the copy (without
-//              its fallback to doubles for rays beyond the float range: the lecture sets have none).
+//              its fallback to doubles for rays beyond the float range: the lecture sets have none);
+//              5 the same with the exit t1*S + slack in one FMA and checked >= 0 in place of t1 >= -sigma.
 //   --embree-rounds N   (built with Embree) builds Embree's HIGH tree over the same triangles and
 //              times, per ray file, N rounds of: an Embree pass, one pass of each variant (exact,
-//              exact on the copy, modes 2 and 3, and 4 on an 8-wide tree), an Embree pass; prints each variant's median
+//              exact on the copy, modes 2 and 3, and 4 and 5 on an 8-wide tree), an Embree pass; prints each variant's median
 //              ratio to the mean of the two Embree passes around it. The ratios of passes seconds
 //              apart, in one process, are what a shared machine disturbs least.
 //   --as-embree-ref TREE   stands in for embree_ref in RayBench's interleaved pairs (as-embree-ref.sh):
@@ -362,7 +363,7 @@ Hit walk4(const Tree& T, const Ray& r, int* stack, double* entries) {
 // entered next, the others pushed and sorted. FLOAT_BOXES: the boxes tested as eight floats in
 // one 256-bit operation (Embree's BVH8 on AVX2; timing only, not conservative); otherwise as
 // two four-double halves, exactly as rayo's 4-wide test.
-template <bool ANY_HIT, bool COPY, bool FLOAT_BOXES, bool FLOAT_TRIS, bool SAFE = false>
+template <bool ANY_HIT, bool COPY, bool FLOAT_BOXES, bool FLOAT_TRIS, bool SAFE = false, bool FUSED = false>
 Hit walk8(const Tree& T, const Ray& r, int* stack, double* entries) {
     double ox = r.ox, oy = r.oy, oz = r.oz, dx = r.dx, dy = r.dy, dz = r.dz;
     double ix = 1 / dx, iy = 1 / dy, iz = 1 / dz;
@@ -417,7 +418,12 @@ Hit walk8(const Tree& T, const Ray& r, int* stack, double* entries) {
                     _mm256_min_ps(_mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(box + base + fx), fox), fix),
                                   _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(box + base + fy), foy), fiy)),
                     _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(box + base + fz), foz), fiz));
-                __m256 entered = SAFE
+                __m256 fusedExit = FUSED ? _mm256_fmadd_ps(t1, safeScale, exitSlack) : t1;
+                __m256 entered = FUSED
+                    ? _mm256_and_ps(_mm256_and_ps(_mm256_cmp_ps(t0, fusedExit, _CMP_LE_OQ),
+                                                  _mm256_cmp_ps(t0, _mm256_set1_ps(float(cull)), _CMP_LE_OQ)),
+                                    _mm256_cmp_ps(fusedExit, _mm256_setzero_ps(), _CMP_GE_OQ))
+                    : SAFE
                     ? _mm256_and_ps(
                           _mm256_and_ps(_mm256_cmp_ps(t0, _mm256_add_ps(_mm256_mul_ps(t1, safeScale), exitSlack), _CMP_LE_OQ),
                                         _mm256_cmp_ps(t0, _mm256_set1_ps(float(cull)), _CMP_LE_OQ)),
@@ -523,13 +529,13 @@ Hit walk8(const Tree& T, const Ray& r, int* stack, double* entries) {
     }
 }
 
-template <bool ANY_HIT, bool COPY, bool FB = false, bool FT = false, bool SAFE = false>
+template <bool ANY_HIT, bool COPY, bool FB = false, bool FT = false, bool SAFE = false, bool FUSED = false>
 double pass(const Tree& T, const std::vector<Ray>& rays, std::vector<Hit>& out) {
     static int stack[544];
     static double entries[544];
     auto start = std::chrono::steady_clock::now();
     if (T.width == 8) {
-        for (size_t i = 0; i < rays.size(); i++) out[i] = walk8<ANY_HIT, COPY, FB, FT, SAFE>(T, rays[i], stack, entries);
+        for (size_t i = 0; i < rays.size(); i++) out[i] = walk8<ANY_HIT, COPY, FB, FT, SAFE, FUSED>(T, rays[i], stack, entries);
     } else {
         for (size_t i = 0; i < rays.size(); i++) out[i] = walk4<ANY_HIT, COPY, FB, FT>(T, rays[i], stack, entries);
     }
@@ -548,6 +554,7 @@ double timed(const Tree& T, bool copy, const std::vector<Ray>& rays, std::vector
                       : MODE == 2 ? pass<ANY_HIT, true, true>(T, rays, out)
                       : MODE == 3 ? pass<ANY_HIT, true, true, true>(T, rays, out)
                       : MODE == 4 ? pass<ANY_HIT, true, true, false, true>(T, rays, out)
+                      : MODE == 5 ? pass<ANY_HIT, true, true, false, true, true>(T, rays, out)
                       : copy ? pass<ANY_HIT, true>(T, rays, out) : pass<ANY_HIT, false>(T, rays, out);
         if (i > 0) rates.push_back(rate); // the first pass warms the caches
     }
@@ -639,11 +646,13 @@ double variantPass(int v, const Tree& T, const std::vector<Ray>& rays, bool anyH
     if (anyHit) {
         return v == 0 ? pass<true, false>(T, rays, out) : v == 1 ? pass<true, true>(T, rays, out)
                : v == 2 ? pass<true, true, true>(T, rays, out) : v == 3 ? pass<true, true, true, true>(T, rays, out)
-               : pass<true, true, true, false, true>(T, rays, out);
+               : v == 4 ? pass<true, true, true, false, true>(T, rays, out)
+               : pass<true, true, true, false, true, true>(T, rays, out);
     }
     return v == 0 ? pass<false, false>(T, rays, out) : v == 1 ? pass<false, true>(T, rays, out)
            : v == 2 ? pass<false, true, true>(T, rays, out) : v == 3 ? pass<false, true, true, true>(T, rays, out)
-           : pass<false, true, true, false, true>(T, rays, out);
+           : v == 4 ? pass<false, true, true, false, true>(T, rays, out)
+           : pass<false, true, true, false, true, true>(T, rays, out);
 }
 
 void embreePairs(const Tree& T, const std::vector<std::string>& files, int rounds) {
@@ -654,23 +663,24 @@ void embreePairs(const Tree& T, const std::vector<std::string>& files, int round
                 int(rtcGetDeviceProperty(e.device, RTC_DEVICE_PROPERTY_VERSION_MAJOR)),
                 int(rtcGetDeviceProperty(e.device, RTC_DEVICE_PROPERTY_VERSION_MINOR)),
                 int(rtcGetDeviceProperty(e.device, RTC_DEVICE_PROPERTY_VERSION_PATCH)), built.count() * 1e3);
-    const char* names[5] = {"exact, packed indices (rayo's default)", "exact, corners copied (copyCornersIntoLeaves)",
+    const char* names[6] = {"exact, packed indices (rayo's default)", "exact, corners copied (copyCornersIntoLeaves)",
                             "float boxes, corners copied (timing only)", "float boxes and triangles (timing only)",
-                            "float boxes made safe, corners copied (exact)"};
-    const int variants = T.width == 8 ? 5 : 4;
+                            "float boxes made safe, corners copied (exact)",
+                            "the same, exit in one FMA, checked >= 0 (exact)"};
+    const int variants = T.width == 8 ? 6 : 4;
     for (const std::string& file : files) {
         std::vector<Ray> rays = readRays(file);
         std::string name = stem(file);
         bool shadow = name.size() > 7 && name.compare(name.size() - 7, 7, ".shadow") == 0;
         std::vector<Hit> hits(rays.size());
         std::vector<char> hit(rays.size());
-        std::vector<double> embree, ratio[5];
+        std::vector<double> embree, ratio[6];
         // Warm-up: one pass of each.
         embreePass(e, rays, shadow, hit);
         for (int v = 0; v < variants; v++) variantPass(v, T, rays, shadow, hits);
         for (int r = 0; r < rounds; r++) {
             double before = embreePass(e, rays, shadow, hit);
-            double rate[5];
+            double rate[6];
             for (int v = 0; v < variants; v++) rate[v] = variantPass(v, T, rays, shadow, hits);
             double after = embreePass(e, rays, shadow, hit);
             double ref = 0.5 * (before + after);
