@@ -4,7 +4,8 @@
 // costs from what the JVM's JIT costs (docs/benchmarks.md, stop 21). Its answers are rayo's, bit
 // for bit (t, object and triangle of every closest hit; hit or miss of every any hit).
 //
-//   java --add-modules jdk.incubator.vector -cp target/benchmarks.jar rayo.bench.TreeExport [--width 8] SCENE.obj T.tree
+//   java --add-modules jdk.incubator.vector -cp target/benchmarks.jar rayo.bench.TreeExport SCENE.obj T.tree
+//       (add -Drayo.vector.width=8 before -cp for the 8-wide tree)
 //   tools/walk-twin/build.sh     (target/walk-twin/twin; with Embree linked when libembree-dev is installed)
 //   target/walk-twin/twin [--copy] [--mode M] [--reps N] [--result-dir DIR] [--embree-rounds N] T.tree RAYS.rays...
 //   target/walk-twin/twin [--copy] --as-embree-ref T.tree [embree_ref's options] SCENE.obj RAYS.rays

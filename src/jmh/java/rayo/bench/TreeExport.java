@@ -9,7 +9,6 @@ import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import rayo.geometry.accel.TriangleBvh;
 import rayo.geometry.accel.WideBvh;
 import rayo.scene.Scene;
 
@@ -22,11 +21,11 @@ import rayo.scene.Scene;
  * fields by reflection and refuses a scene whose objects are not all meshes in that one tree.
  *
  * <pre>
- * java --add-modules jdk.incubator.vector -cp target/benchmarks.jar rayo.bench.TreeExport [--width 8] SCENE.obj OUT.tree
+ * java --add-modules jdk.incubator.vector [-Drayo.vector.width=8] -cp target/benchmarks.jar rayo.bench.TreeExport SCENE.obj OUT.tree
  * </pre>
  *
- * {@code --width 8} writes the same binary SAH tree collapsed 8 wide instead (what an AVX-512
- * machine walks), with its own leaf order.
+ * It writes the tree the scene walks on this machine; {@code -Drayo.vector.width=8} makes that
+ * the 8-wide one (an AVX-512 machine's) on any machine.
  *
  * Layout (int32 and float64 little-endian unless said): magic {@code "RAYOTRE1"}; width; node
  * count {@code n}; {@code 6·w·n} float32 boxes; {@code w·n} children; leaf entries {@code m};
@@ -41,13 +40,8 @@ public final class TreeExport {
 
     /** Exports; see the class comment for the arguments. */
     public static void main(String[] args) throws Exception {
-        int width = 4;
-        if (args.length == 4 && args[0].equals("--width")) {
-            width = Integer.parseInt(args[1]);
-            args = new String[] {args[2], args[3]};
-        }
-        if (args.length != 2 || (width != 4 && width != 8)) {
-            throw new IllegalArgumentException("usage: TreeExport [--width 8] SCENE.obj OUT.tree");
+        if (args.length != 2) {
+            throw new IllegalArgumentException("usage: TreeExport SCENE.obj OUT.tree");
         }
         Scene compact = Scene.load(Path.of(args[0]));
         Scene copied = compact.toBuilder().copyCornersIntoLeaves(true).build();
@@ -58,41 +52,18 @@ public final class TreeExport {
         Object meshes = field(aggregate, "meshes");
         Object meshesCopied = field(field(copied, "aggregate"), "meshes");
         WideBvh wide = (WideBvh) field(meshes, "wide");
-        if (wide == null || wide.width != 4 || field(meshesCopied, "wide") != wide) {
-            throw new IllegalStateException("the scene has no 4-wide tree shared by both layouts (run with"
-                    + " --add-modules jdk.incubator.vector on an AVX2 machine)");
+        if (wide == null || field(meshesCopied, "wide") != wide) {
+            throw new IllegalStateException("the scene has no wide tree shared by both layouts (run with"
+                    + " --add-modules jdk.incubator.vector)");
         }
         int[] order = (int[]) field(meshes, "order");
         long[] vertices = (long[]) field(meshes, "vertices");
+        if (vertices == null) {
+            throw new IllegalArgumentException(args[0] + ": a mesh has more than 2^21 vertices, so its leaves hold no packed indices");
+        }
         double[] corners = (double[]) field(meshesCopied, "corners");
         double[][] positions = (double[][]) field(meshes, "positions");
-        int[][] triangles = (int[][]) field(meshes, "triangles");
         int shift = (int) field(meshes, "shift");
-        if (width == 8) {
-            long total = 0;
-            long[][] none = new long[triangles.length][];
-            for (int part = 0; part < triangles.length; part++) {
-                total += triangles[part].length / 3;
-                none[part] = new long[(triangles[part].length / 3 + 63) / 64];
-            }
-            if (total != order.length) {
-                throw new IllegalArgumentException(args[0] + ": has degenerate triangles, which --width 8 does not leave out");
-            }
-            wide = WideBvh.collapse(TriangleBvh.binaryTree(positions, triangles, none), 8);
-            order = wide.order;
-            int mask = (1 << shift) - 1;
-            vertices = new long[order.length];
-            corners = new double[9 * order.length];
-            for (int k = 0; k < order.length; k++) {
-                int[] tri = triangles[order[k] >>> shift];
-                double[] p = positions[order[k] >>> shift];
-                int i = 3 * (order[k] & mask);
-                vertices[k] = tri[i] | (long) tri[i + 1] << 21 | (long) tri[i + 2] << 42;
-                for (int corner = 0; corner < 3; corner++) {
-                    System.arraycopy(p, 3 * tri[i + corner], corners, 9 * k + 3 * corner, 3);
-                }
-            }
-        }
         int[] meshObjects = (int[]) field(aggregate, "meshObjects");
         try (OutputStream file = Files.newOutputStream(Path.of(args[1]));
                 DataOutputStream out = new DataOutputStream(new BufferedOutputStream(file, 1 << 20))) {
