@@ -218,6 +218,73 @@ inline bool wins(double t, int entry, double best, int bestEntry) {
 
 inline double axisOf(int k, double x, double y, double z) { return k == 0 ? x : k == 1 ? y : z; }
 
+// A visit of walk4 that entered children (entries e, +inf where not entered): farthest first by a
+// network of five compare-exchanges (closest hit) or slot order (any hit), the others pushed,
+// the nearest (or last entered) returned to go on into: VectorWalk.walk4's register sort.
+template <bool ANY_HIT>
+__attribute__((always_inline)) inline int descend4(double e0, double e1, double e2, double e3, const int32_t* kid,
+                                                   int* stack, double* entries, int& top) {
+    int k0 = kid[0], k1 = kid[1], k2 = kid[2], k3 = kid[3];
+    if (!ANY_HIT) {
+        double t;
+        int k;
+        if (e0 < e1) { t = e0; e0 = e1; e1 = t; k = k0; k0 = k1; k1 = k; }
+        if (e2 < e3) { t = e2; e2 = e3; e3 = t; k = k2; k2 = k3; k3 = k; }
+        if (e0 < e2) { t = e0; e0 = e2; e2 = t; k = k0; k0 = k2; k2 = k; }
+        if (e1 < e3) { t = e1; e1 = e3; e3 = t; k = k1; k1 = k3; k3 = k; }
+        if (e1 < e2) { t = e1; e1 = e2; e2 = t; k = k1; k1 = k2; k2 = k; }
+    } else {
+        if (e3 == INF) { e3 = e2; k3 = k2; e2 = INF; }
+        if (e3 == INF) { e3 = e1; k3 = k1; e1 = INF; }
+        if (e3 == INF) { e3 = e0; k3 = k0; e0 = INF; }
+    }
+    if (e0 != INF) { stack[top] = k0; entries[top++] = e0; }
+    if (e1 != INF) { stack[top] = k1; entries[top++] = e1; }
+    if (e2 != INF) { stack[top] = k2; entries[top++] = e2; }
+    return k3;
+}
+
+// The ray in its watertight frame (Watertight.intersect's kx, ky, kz, okx, oky, okz, sx, sy, sz).
+struct Frame {
+    int kx, ky, kz;
+    double okx, oky, okz, sx, sy, sz;
+};
+
+// The leaf loop of both walks: each triangle of leaf `child` tested, the winner kept (ties: the
+// least entry). Returns true when an any-hit walk has its hit.
+template <bool ANY_HIT, bool COPY, bool FLOAT_TRIS>
+__attribute__((always_inline)) inline bool testLeaf(const Tree& T, int child, const Frame& f, double& best,
+                                                    int& bestEntry, double* found) {
+    uint32_t code = ~uint32_t(child);
+    for (int k = int(code >> 4), end = k + int(code & 15); k < end; k++) {
+        int e = T.order[k], a, b, c;
+        const double* p;
+        if (COPY) {
+            p = T.corners.data();
+            a = 9 * k;
+            b = a + 3;
+            c = a + 6;
+        } else {
+            p = T.positions[uint32_t(e) >> T.shift].data();
+            int64_t v = T.vertices[k];
+            a = 3 * int(v & VERTEX_MASK);
+            b = 3 * int((uint64_t(v) >> VERTEX_BITS) & VERTEX_MASK);
+            c = 3 * int(uint64_t(v) >> (2 * VERTEX_BITS));
+        }
+        double t = FLOAT_TRIS ? intersectFloat(T.cornersF.data(), 9 * k, 9 * k + 3, 9 * k + 6, f.kx, f.ky, f.kz,
+                                               float(f.okx), float(f.oky), float(f.okz), float(f.sx), float(f.sy),
+                                               float(f.sz), best)
+                              : intersect(p, a, b, c, f.kx, f.ky, f.kz, f.okx, f.oky, f.okz, f.sx, f.sy, f.sz, best,
+                                          ANY_HIT ? nullptr : found);
+        if (t != INF && wins(t, e, best, bestEntry)) {
+            best = t;
+            bestEntry = e;
+            if (ANY_HIT) return true;
+        }
+    }
+    return false;
+}
+
 template <bool ANY_HIT, bool COPY, bool FLOAT_BOXES = false, bool FLOAT_TRIS = false>
 Hit walk4(const Tree& T, const Ray& r, int* stack, double* entries) {
     double ox = r.ox, oy = r.oy, oz = r.oz, dx = r.dx, dy = r.dy, dz = r.dz;
@@ -227,16 +294,13 @@ Hit walk4(const Tree& T, const Ray& r, int* stack, double* entries) {
     double sz = 1 / axisOf(kz, dx, dy, dz);
     double sx = -axisOf(kx, dx, dy, dz) * sz, sy = -axisOf(ky, dx, dy, dz) * sz;
     double okx = axisOf(kx, ox, oy, oz), oky = axisOf(ky, ox, oy, oz), okz = axisOf(kz, ox, oy, oz);
+    const Frame frame{kx, ky, kz, okx, oky, okz, sx, sy, sz};
     const int w = 4;
     int nx = ix < 0 ? 3 * w : 0, ny = iy < 0 ? 4 * w : w, nz = iz < 0 ? 5 * w : 2 * w;
     auto far = [](int near) { return near < 3 * w ? near + 3 * w : near - 3 * w; };
     int fx = far(nx), fy = far(ny), fz = far(nz);
     const float* box = T.boxes.data();
     const int32_t* kids = T.children.data();
-    const int32_t* order = T.order.data();
-    const int64_t* verts = T.vertices.data();
-    const double* copy = T.corners.data();
-    const int sh = T.shift;
     double found[2];
     __m256d vox = _mm256_set1_pd(ox), voy = _mm256_set1_pd(oy), voz = _mm256_set1_pd(oz);
     __m256d vix = _mm256_set1_pd(ix), viy = _mm256_set1_pd(iy), viz = _mm256_set1_pd(iz);
@@ -262,25 +326,7 @@ Hit walk4(const Tree& T, const Ray& r, int* stack, double* entries) {
             if (_mm_movemask_ps(entered) != 0) {
                 alignas(16) float lane[4];
                 _mm_store_ps(lane, _mm_blendv_ps(_mm_set1_ps(float(INF)), t0, entered));
-                double e0 = lane[0], e1 = lane[1], e2 = lane[2], e3 = lane[3];
-                int k0 = kids[first], k1 = kids[first + 1], k2 = kids[first + 2], k3 = kids[first + 3];
-                if (!ANY_HIT) {
-                    double t;
-                    int k;
-                    if (e0 < e1) { t = e0; e0 = e1; e1 = t; k = k0; k0 = k1; k1 = k; }
-                    if (e2 < e3) { t = e2; e2 = e3; e3 = t; k = k2; k2 = k3; k3 = k; }
-                    if (e0 < e2) { t = e0; e0 = e2; e2 = t; k = k0; k0 = k2; k2 = k; }
-                    if (e1 < e3) { t = e1; e1 = e3; e3 = t; k = k1; k1 = k3; k3 = k; }
-                    if (e1 < e2) { t = e1; e1 = e2; e2 = t; k = k1; k1 = k2; k2 = k; }
-                } else {
-                    if (e3 == INF) { e3 = e2; k3 = k2; e2 = INF; }
-                    if (e3 == INF) { e3 = e1; k3 = k1; e1 = INF; }
-                    if (e3 == INF) { e3 = e0; k3 = k0; e0 = INF; }
-                }
-                if (e0 != INF) { stack[top] = k0; entries[top++] = e0; }
-                if (e1 != INF) { stack[top] = k1; entries[top++] = e1; }
-                if (e2 != INF) { stack[top] = k2; entries[top++] = e2; }
-                child = k3;
+                child = descend4<ANY_HIT>(lane[0], lane[1], lane[2], lane[3], kids + first, stack, entries, top);
                 continue;
             }
         } else if (child >= 0) {
@@ -298,55 +344,13 @@ Hit walk4(const Tree& T, const Ray& r, int* stack, double* entries) {
             if (_mm256_movemask_pd(entered) != 0) {
                 alignas(32) double lane[4];
                 _mm256_store_pd(lane, _mm256_blendv_pd(inf, t0, entered));
-                double e0 = lane[0], e1 = lane[1], e2 = lane[2], e3 = lane[3];
-                int k0 = kids[first], k1 = kids[first + 1], k2 = kids[first + 2], k3 = kids[first + 3];
-                if (!ANY_HIT) {
-                    double t;
-                    int k;
-                    if (e0 < e1) { t = e0; e0 = e1; e1 = t; k = k0; k0 = k1; k1 = k; }
-                    if (e2 < e3) { t = e2; e2 = e3; e3 = t; k = k2; k2 = k3; k3 = k; }
-                    if (e0 < e2) { t = e0; e0 = e2; e2 = t; k = k0; k0 = k2; k2 = k; }
-                    if (e1 < e3) { t = e1; e1 = e3; e3 = t; k = k1; k1 = k3; k3 = k; }
-                    if (e1 < e2) { t = e1; e1 = e2; e2 = t; k = k1; k1 = k2; k2 = k; }
-                } else {
-                    if (e3 == INF) { e3 = e2; k3 = k2; e2 = INF; }
-                    if (e3 == INF) { e3 = e1; k3 = k1; e1 = INF; }
-                    if (e3 == INF) { e3 = e0; k3 = k0; e0 = INF; }
-                }
-                if (e0 != INF) { stack[top] = k0; entries[top++] = e0; }
-                if (e1 != INF) { stack[top] = k1; entries[top++] = e1; }
-                if (e2 != INF) { stack[top] = k2; entries[top++] = e2; }
-                child = k3;
+                child = descend4<ANY_HIT>(lane[0], lane[1], lane[2], lane[3], kids + first, stack, entries, top);
                 continue;
             }
         } else {
-            uint32_t code = ~uint32_t(child);
-            for (int k = int(code >> 4), end = k + int(code & 15); k < end; k++) {
-                int e = order[k], a, b, c;
-                const double* p;
-                if (COPY) {
-                    p = copy;
-                    a = 9 * k;
-                    b = a + 3;
-                    c = a + 6;
-                } else {
-                    p = T.positions[uint32_t(e) >> sh].data();
-                    int64_t v = verts[k];
-                    a = 3 * int(v & VERTEX_MASK);
-                    b = 3 * int((uint64_t(v) >> VERTEX_BITS) & VERTEX_MASK);
-                    c = 3 * int(uint64_t(v) >> (2 * VERTEX_BITS));
-                }
-                double t = FLOAT_TRIS ? intersectFloat(T.cornersF.data(), 9 * k, 9 * k + 3, 9 * k + 6, kx, ky, kz, float(okx),
-                                                       float(oky), float(okz), float(sx), float(sy), float(sz), best)
-                                      : intersect(p, a, b, c, kx, ky, kz, okx, oky, okz, sx, sy, sz, best,
-                                                  ANY_HIT ? nullptr : found);
-                if (t != INF && wins(t, e, best, bestEntry)) {
-                    best = t;
-                    bestEntry = e;
-                    if (ANY_HIT) return {best, bestEntry};
-                    cull = best * CULL_SCALE;
-                }
-            }
+            double before = best;
+            if (testLeaf<ANY_HIT, COPY, FLOAT_TRIS>(T, child, frame, best, bestEntry, found)) return {best, bestEntry};
+            if (best != before) cull = best * CULL_SCALE;
         }
         while (true) {
             if (top == 0) return {bestEntry < 0 ? INF : best, bestEntry};
@@ -373,16 +377,13 @@ Hit walk8(const Tree& T, const Ray& r, int* stack, double* entries) {
     double sz = 1 / axisOf(kz, dx, dy, dz);
     double sx = -axisOf(kx, dx, dy, dz) * sz, sy = -axisOf(ky, dx, dy, dz) * sz;
     double okx = axisOf(kx, ox, oy, oz), oky = axisOf(ky, ox, oy, oz), okz = axisOf(kz, ox, oy, oz);
+    const Frame frame{kx, ky, kz, okx, oky, okz, sx, sy, sz};
     const int w = 8;
     int nx = ix < 0 ? 3 * w : 0, ny = iy < 0 ? 4 * w : w, nz = iz < 0 ? 5 * w : 2 * w;
     auto far = [](int near) { return near < 3 * w ? near + 3 * w : near - 3 * w; };
     int fx = far(nx), fy = far(ny), fz = far(nz);
     const float* box = T.boxes.data();
     const int32_t* kids = T.children.data();
-    const int32_t* order = T.order.data();
-    const int64_t* verts = T.vertices.data();
-    const double* copy = T.corners.data();
-    const int sh = T.shift;
     double found[2];
     const __m256 fox = _mm256_set1_ps(float(ox)), foy = _mm256_set1_ps(float(oy)), foz = _mm256_set1_ps(float(oz));
     const __m256 fix = _mm256_set1_ps(float(ix)), fiy = _mm256_set1_ps(float(iy)), fiz = _mm256_set1_ps(float(iz));
@@ -491,33 +492,9 @@ Hit walk8(const Tree& T, const Ray& r, int* stack, double* entries) {
                 continue;
             }
         } else {
-            uint32_t code = ~uint32_t(child);
-            for (int k = int(code >> 4), end = k + int(code & 15); k < end; k++) {
-                int e = order[k], a, b, c;
-                const double* p;
-                if (COPY) {
-                    p = copy;
-                    a = 9 * k;
-                    b = a + 3;
-                    c = a + 6;
-                } else {
-                    p = T.positions[uint32_t(e) >> sh].data();
-                    int64_t v = verts[k];
-                    a = 3 * int(v & VERTEX_MASK);
-                    b = 3 * int((uint64_t(v) >> VERTEX_BITS) & VERTEX_MASK);
-                    c = 3 * int(uint64_t(v) >> (2 * VERTEX_BITS));
-                }
-                double t = FLOAT_TRIS ? intersectFloat(T.cornersF.data(), 9 * k, 9 * k + 3, 9 * k + 6, kx, ky, kz, float(okx),
-                                                       float(oky), float(okz), float(sx), float(sy), float(sz), best)
-                                      : intersect(p, a, b, c, kx, ky, kz, okx, oky, okz, sx, sy, sz, best,
-                                                  ANY_HIT ? nullptr : found);
-                if (t != INF && wins(t, e, best, bestEntry)) {
-                    best = t;
-                    bestEntry = e;
-                    if (ANY_HIT) return {best, bestEntry};
-                    cull = SAFE ? safeCull(best) : best * CULL_SCALE;
-                }
-            }
+            double before = best;
+            if (testLeaf<ANY_HIT, COPY, FLOAT_TRIS>(T, child, frame, best, bestEntry, found)) return {best, bestEntry};
+            if (best != before) cull = SAFE ? safeCull(best) : best * CULL_SCALE;
         }
         while (true) {
             if (top == 0) return {bestEntry < 0 ? INF : best, bestEntry};
