@@ -250,6 +250,29 @@ struct Frame {
     double okx, oky, okz, sx, sy, sz;
 };
 
+// The ray's watertight frame (TriangleBvh.walkWide): k_z the axis of the largest |d|, the shear.
+inline Frame frameOf(const Ray& r) {
+    double adx = std::fabs(r.dx), ady = std::fabs(r.dy), adz = std::fabs(r.dz);
+    int kz = adx > ady ? (adx > adz ? 0 : 2) : (ady > adz ? 1 : 2), kx = kz == 2 ? 0 : kz + 1, ky = kx == 2 ? 0 : kx + 1;
+    double sz = 1 / axisOf(kz, r.dx, r.dy, r.dz);
+    double sx = -axisOf(kx, r.dx, r.dy, r.dz) * sz, sy = -axisOf(ky, r.dx, r.dy, r.dz) * sz;
+    return {kx, ky, kz, axisOf(kx, r.ox, r.oy, r.oz), axisOf(ky, r.ox, r.oy, r.oz), axisOf(kz, r.ox, r.oy, r.oz),
+            sx, sy, sz};
+}
+
+// The offsets of the near and far faces of each axis within a w-wide node's 6w floats
+// (WideBvh.nearX and the rest): the near face is the minimum unless the direction is negative.
+struct Faces {
+    int nx, ny, nz, fx, fy, fz;
+};
+
+template <int w>
+inline Faces facesOf(double ix, double iy, double iz) {
+    int nx = ix < 0 ? 3 * w : 0, ny = iy < 0 ? 4 * w : w, nz = iz < 0 ? 5 * w : 2 * w;
+    auto far = [](int near) { return near < 3 * w ? near + 3 * w : near - 3 * w; };
+    return {nx, ny, nz, far(nx), far(ny), far(nz)};
+}
+
 // The leaf loop of both walks: each triangle of leaf `child` tested, the winner kept (ties: the
 // least entry). Returns true when an any-hit walk has its hit.
 template <bool ANY_HIT, bool COPY, bool FLOAT_TRIS>
@@ -289,16 +312,10 @@ template <bool ANY_HIT, bool COPY, bool FLOAT_BOXES = false, bool FLOAT_TRIS = f
 Hit walk4(const Tree& T, const Ray& r, int* stack, double* entries) {
     double ox = r.ox, oy = r.oy, oz = r.oz, dx = r.dx, dy = r.dy, dz = r.dz;
     double ix = 1 / dx, iy = 1 / dy, iz = 1 / dz;
-    double adx = std::fabs(dx), ady = std::fabs(dy), adz = std::fabs(dz);
-    int kz = adx > ady ? (adx > adz ? 0 : 2) : (ady > adz ? 1 : 2), kx = kz == 2 ? 0 : kz + 1, ky = kx == 2 ? 0 : kx + 1;
-    double sz = 1 / axisOf(kz, dx, dy, dz);
-    double sx = -axisOf(kx, dx, dy, dz) * sz, sy = -axisOf(ky, dx, dy, dz) * sz;
-    double okx = axisOf(kx, ox, oy, oz), oky = axisOf(ky, ox, oy, oz), okz = axisOf(kz, ox, oy, oz);
-    const Frame frame{kx, ky, kz, okx, oky, okz, sx, sy, sz};
+    const Frame frame = frameOf(r);
     const int w = 4;
-    int nx = ix < 0 ? 3 * w : 0, ny = iy < 0 ? 4 * w : w, nz = iz < 0 ? 5 * w : 2 * w;
-    auto far = [](int near) { return near < 3 * w ? near + 3 * w : near - 3 * w; };
-    int fx = far(nx), fy = far(ny), fz = far(nz);
+    const Faces f = facesOf<w>(ix, iy, iz);
+    const int nx = f.nx, ny = f.ny, nz = f.nz, fx = f.fx, fy = f.fy, fz = f.fz;
     const float* box = T.boxes.data();
     const int32_t* kids = T.children.data();
     double found[2];
@@ -372,16 +389,10 @@ template <bool ANY_HIT, bool COPY, bool FLOAT_BOXES, bool FLOAT_TRIS, bool SAFE 
 Hit walk8(const Tree& T, const Ray& r, int* stack, double* entries) {
     double ox = r.ox, oy = r.oy, oz = r.oz, dx = r.dx, dy = r.dy, dz = r.dz;
     double ix = 1 / dx, iy = 1 / dy, iz = 1 / dz;
-    double adx = std::fabs(dx), ady = std::fabs(dy), adz = std::fabs(dz);
-    int kz = adx > ady ? (adx > adz ? 0 : 2) : (ady > adz ? 1 : 2), kx = kz == 2 ? 0 : kz + 1, ky = kx == 2 ? 0 : kx + 1;
-    double sz = 1 / axisOf(kz, dx, dy, dz);
-    double sx = -axisOf(kx, dx, dy, dz) * sz, sy = -axisOf(ky, dx, dy, dz) * sz;
-    double okx = axisOf(kx, ox, oy, oz), oky = axisOf(ky, ox, oy, oz), okz = axisOf(kz, ox, oy, oz);
-    const Frame frame{kx, ky, kz, okx, oky, okz, sx, sy, sz};
+    const Frame frame = frameOf(r);
     const int w = 8;
-    int nx = ix < 0 ? 3 * w : 0, ny = iy < 0 ? 4 * w : w, nz = iz < 0 ? 5 * w : 2 * w;
-    auto far = [](int near) { return near < 3 * w ? near + 3 * w : near - 3 * w; };
-    int fx = far(nx), fy = far(ny), fz = far(nz);
+    const Faces f = facesOf<w>(ix, iy, iz);
+    const int nx = f.nx, ny = f.ny, nz = f.nz, fx = f.fx, fy = f.fy, fz = f.fz;
     const float* box = T.boxes.data();
     const int32_t* kids = T.children.data();
     double found[2];
