@@ -19,7 +19,11 @@
 //              3 boxes and triangles in floats (the copy rounded to floats); and, exact, 4 (8-wide
 //              trees) the float box test made safe as in stop 21's walk8Float, on the copy (without
 //              its fallback to doubles for rays beyond the float range: the lecture sets have none);
-//              5 the same with the exit t1*S + slack in one FMA and checked >= 0 in place of t1 >= -sigma.
+//              5 the same with the exit t1*S + slack in one FMA and checked >= 0 in place of t1 >= -sigma;
+//              on packed indices, 8-wide trees, as mode 1 without its exit factor (stop 22's walk8Float on
+//              a tree exported with its widened boxes, exact there): 6 written as Java writes it (the
+//              maximum and minimum as a comparison and a blend, the mask read by a store and a scan of
+//              the eight lanes), 7 only the maximum and minimum so, 8 only the mask so.
 //   --embree-rounds N   (built with Embree) builds Embree's HIGH tree over the same triangles and
 //              times, per ray file, N rounds of: an Embree pass, one pass of each variant (exact,
 //              exact on the copy, modes 2 and 3, and 4 and 5 on an 8-wide tree), an Embree pass; prints each variant's median
@@ -385,7 +389,7 @@ Hit walk4(const Tree& T, const Ray& r, int* stack, double* entries) {
 // entered next, the others pushed and sorted. FLOAT_BOXES: the boxes tested as eight floats in
 // one 256-bit operation (Embree's BVH8 on AVX2; timing only, not conservative); otherwise as
 // two four-double halves, exactly as rayo's 4-wide test.
-template <bool ANY_HIT, bool COPY, bool FLOAT_BOXES, bool FLOAT_TRIS, bool SAFE = false, bool FUSED = false>
+template <bool ANY_HIT, bool COPY, bool FLOAT_BOXES, bool FLOAT_TRIS, bool SAFE = false, bool FUSED = false, int JAVA = 0>
 Hit walk8(const Tree& T, const Ray& r, int* stack, double* entries) {
     double ox = r.ox, oy = r.oy, oz = r.oz, dx = r.dx, dy = r.dy, dz = r.dz;
     double ix = 1 / dx, iy = 1 / dy, iz = 1 / dz;
@@ -423,13 +427,21 @@ Hit walk8(const Tree& T, const Ray& r, int* stack, double* entries) {
             alignas(32) float lanef[8];
             alignas(32) double laned[8];
             if (FLOAT_BOXES) {
-                __m256 t0 = _mm256_max_ps(
-                    _mm256_max_ps(_mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(box + base + nx), fox), fix),
-                                  _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(box + base + ny), foy), fiy)),
+                // JAVA & 1: the maximum and minimum as Java's walk8Float writes them (a comparison and a
+                // blend, VectorWalk.larger and smaller), not one vmaxps / vminps.
+                auto mx = [](__m256 a, __m256 b) {
+                    return (JAVA & 1) ? _mm256_blendv_ps(a, b, _mm256_cmp_ps(a, b, _CMP_LT_OQ)) : _mm256_max_ps(a, b);
+                };
+                auto mn = [](__m256 a, __m256 b) {
+                    return (JAVA & 1) ? _mm256_blendv_ps(a, b, _mm256_cmp_ps(a, b, _CMP_GT_OQ)) : _mm256_min_ps(a, b);
+                };
+                __m256 t0 = mx(
+                    mx(_mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(box + base + nx), fox), fix),
+                       _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(box + base + ny), foy), fiy)),
                     _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(box + base + nz), foz), fiz));
-                __m256 t1 = _mm256_min_ps(
-                    _mm256_min_ps(_mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(box + base + fx), fox), fix),
-                                  _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(box + base + fy), foy), fiy)),
+                __m256 t1 = mn(
+                    mn(_mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(box + base + fx), fox), fix),
+                       _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(box + base + fy), foy), fiy)),
                     _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(box + base + fz), foz), fiz));
                 __m256 fusedExit = FUSED ? _mm256_fmadd_ps(t1, safeScale, exitSlack) : t1;
                 __m256 entered = FUSED
@@ -442,11 +454,25 @@ Hit walk8(const Tree& T, const Ray& r, int* stack, double* entries) {
                                         _mm256_cmp_ps(t0, _mm256_set1_ps(float(cull)), _CMP_LE_OQ)),
                           _mm256_cmp_ps(t1, lowestExit, _CMP_GE_OQ))
                     : _mm256_and_ps(
-                          _mm256_and_ps(_mm256_cmp_ps(t0, _mm256_mul_ps(t1, _mm256_set1_ps(1.0000003f)), _CMP_LE_OQ),
+                          _mm256_and_ps(_mm256_cmp_ps(t0, JAVA ? t1 : _mm256_mul_ps(t1, _mm256_set1_ps(1.0000003f)), _CMP_LE_OQ),
                                         _mm256_cmp_ps(t0, _mm256_set1_ps(float(cull)), _CMP_LE_OQ)),
                           _mm256_cmp_ps(t1, _mm256_setzero_ps(), _CMP_GE_OQ));
-                bits = _mm256_movemask_ps(entered);
-                if (bits) _mm256_store_ps(lanef, t0);
+                if (JAVA & 2) {
+                    // Java's reading of the mask (JDK 17, no movemask): any lane entered, then the
+                    // entries blended with +inf, stored, and all eight lanes scanned.
+                    if (_mm256_testz_ps(entered, entered)) {
+                        bits = 0;
+                    } else {
+                        _mm256_store_ps(lanef, _mm256_blendv_ps(_mm256_set1_ps(INFINITY), t0, entered));
+                        bits = 0;
+                        for (int c = 0; c < 8; c++) {
+                            if (lanef[c] != INFINITY) bits |= 1 << c;
+                        }
+                    }
+                } else {
+                    bits = _mm256_movemask_ps(entered);
+                    if (bits) _mm256_store_ps(lanef, t0);
+                }
             } else {
                 int b2 = bits = 0;
                 for (int h = 0; h < 2; h++) {
@@ -518,13 +544,13 @@ Hit walk8(const Tree& T, const Ray& r, int* stack, double* entries) {
     }
 }
 
-template <bool ANY_HIT, bool COPY, bool FB = false, bool FT = false, bool SAFE = false, bool FUSED = false>
+template <bool ANY_HIT, bool COPY, bool FB = false, bool FT = false, bool SAFE = false, bool FUSED = false, int JAVA = 0>
 double pass(const Tree& T, const std::vector<Ray>& rays, std::vector<Hit>& out) {
     static int stack[544];
     static double entries[544];
     auto start = std::chrono::steady_clock::now();
     if (T.width == 8) {
-        for (size_t i = 0; i < rays.size(); i++) out[i] = walk8<ANY_HIT, COPY, FB, FT, SAFE, FUSED>(T, rays[i], stack, entries);
+        for (size_t i = 0; i < rays.size(); i++) out[i] = walk8<ANY_HIT, COPY, FB, FT, SAFE, FUSED, JAVA>(T, rays[i], stack, entries);
     } else {
         for (size_t i = 0; i < rays.size(); i++) out[i] = walk4<ANY_HIT, COPY, FB, FT>(T, rays[i], stack, entries);
     }
@@ -544,6 +570,9 @@ double timed(const Tree& T, bool copy, const std::vector<Ray>& rays, std::vector
                       : MODE == 3 ? pass<ANY_HIT, true, true, true>(T, rays, out)
                       : MODE == 4 ? pass<ANY_HIT, true, true, false, true>(T, rays, out)
                       : MODE == 5 ? pass<ANY_HIT, true, true, false, true, true>(T, rays, out)
+                      : MODE == 6 ? pass<ANY_HIT, false, true, false, false, false, 3>(T, rays, out)
+                      : MODE == 7 ? pass<ANY_HIT, false, true, false, false, false, 1>(T, rays, out)
+                      : MODE == 8 ? pass<ANY_HIT, false, true, false, false, false, 2>(T, rays, out)
                       : copy ? pass<ANY_HIT, true>(T, rays, out) : pass<ANY_HIT, false>(T, rays, out);
         if (i > 0) rates.push_back(rate); // the first pass warms the caches
     }
