@@ -13,11 +13,11 @@ import rayo.geometry.accel.WideBvh;
 import rayo.scene.Scene;
 
 /**
- * Writes a loaded scene's one tree over its triangles (the 4-wide tree, its leaf order, the
- * packed vertex indices, the meshes' positions and the leaves' copy of the corners) to a flat
- * little-endian file, for {@code tools/walk-twin/walk4.cpp}: the same tree and the same walk
- * compiled by a C++ compiler, timed beside Embree, to tell what the design costs from what the
- * JIT costs (docs/benchmarks.md, stop 21). A measurement tool: it reads the tree's private
+ * Writes a loaded scene's one tree over its triangles (the wide tree the scene walks, its leaf
+ * order, the packed vertex indices, the meshes' positions and the leaves' copy of the corners)
+ * to a flat little-endian file, for {@code tools/walk-twin/twin.cpp}: the same tree and the same
+ * walk compiled by a C++ compiler, timed beside Embree, to tell what the design costs from what
+ * the JIT costs (docs/benchmarks.md, stops 21 and 22). A measurement tool: it reads the tree's private
  * fields by reflection and refuses a scene whose objects are not all meshes in that one tree.
  *
  * <pre>
