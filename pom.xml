@@ -223,10 +223,10 @@
             The walks have two paths (rayo.geometry.Acceleration): the default execution runs the
             scalar binary walk, this one runs every test that reaches a BVH again with the Vector
             API module, so the vector walk meets the same brute-force, watertightness and Embree
-            checks: the 8-wide tree, asked for with -Drayo.vector.width=8. Native with 512-bit
-            vectors (AVX-512); on a machine with 256-bit ones (AVX2, where the library itself picks
-            the 4-wide tree) the Vector API emulates the 8-double operations lane by lane: the same
-            arithmetic, about 10 s slower here, and the 8-wide walk is still checked.
+            checks: the 8-wide tree, asked for with -Drayo.vector.width=8, its boxes tested in floats
+            (-Drayo.vector.floatBoxes=true: one 256-bit operation, the AVX2 default from JDK 25 on).
+            The rays the float test cannot take (extreme origins or directions) go through the
+            double walk here too.
           -->
           <execution>
             <id>vector-walk</id>
@@ -245,6 +245,33 @@
               <systemPropertyVariables>
                 <rayo.expectVector>true</rayo.expectVector>
                 <rayo.vector.width>8</rayo.vector.width>
+                <rayo.vector.floatBoxes>true</rayo.vector.floatBoxes>
+                <rayo.expectWidth>8</rayo.expectWidth>
+              </systemPropertyVariables>
+            </configuration>
+          </execution>
+          <!--
+            The 8-wide tree with its boxes tested in doubles (-Drayo.vector.floatBoxes=false: the
+            AVX-512 default), through the geometry and scene tests. Native with 512-bit vectors; on
+            an AVX2 machine the Vector API emulates the 8-double operations lane by lane: the same
+            arithmetic, slower, and the walk is still checked.
+          -->
+          <execution>
+            <id>vector-walk-8-doubles</id>
+            <goals>
+              <goal>test</goal>
+            </goals>
+            <configuration>
+              <argLine>--add-modules jdk.incubator.vector</argLine>
+              <reportsDirectory>${project.build.directory}/surefire-reports-vector-8-doubles</reportsDirectory>
+              <includes>
+                <include>rayo/geometry/**/*Test.java</include>
+                <include>rayo/scene/**/*Test.java</include>
+              </includes>
+              <systemPropertyVariables>
+                <rayo.expectVector>true</rayo.expectVector>
+                <rayo.vector.width>8</rayo.vector.width>
+                <rayo.vector.floatBoxes>false</rayo.vector.floatBoxes>
                 <rayo.expectWidth>8</rayo.expectWidth>
               </systemPropertyVariables>
             </configuration>

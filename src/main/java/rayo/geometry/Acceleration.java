@@ -8,13 +8,16 @@ import rayo.geometry.accel.VectorSupport;
  * <li><b>wide BVH, Vector API box tests</b>, when the JVM was started with
  *     {@code --add-modules jdk.incubator.vector} (Java 17 or later, class path or module
  *     path) on a CPU with 256-bit vectors: each node holds its children's boxes as float
- *     arrays side by side, 8 children with 512-bit vectors (AVX-512), 4 with 256-bit ones
- *     (AVX2; {@code -Drayo.vector.width=4} or {@code 8} chooses), and one visit tests them
- *     all as one vector operation;</li>
+ *     arrays side by side, and one visit tests them all as one vector operation. 8 children,
+ *     tested as eight doubles with 512-bit vectors (AVX-512) or as eight floats with 256-bit
+ *     ones (AVX2; the boxes widened a few millionths of the scene's size so that the float
+ *     test misses nothing; a mesh far from the origin of its coordinates, for its size, gets
+ *     4 children tested as doubles). {@code -Drayo.vector.width=4} or {@code 8} and
+ *     {@code -Drayo.vector.floatBoxes=true} or {@code false} choose;</li>
  * <li><b>binary BVH, scalar slab tests</b> otherwise: nothing but {@code java.base}.</li>
  * </ul>
- * Both walks give the same answers, bit for bit (the same boxes, the same slab arithmetic
- * and the same watertight triangle kernel); only their speed differs. {@code -Drayo.vector=false}
+ * Both walks give the same answers, bit for bit (box tests that never miss a box the ray
+ * meets, and the same watertight triangle kernel); only their speed differs. {@code -Drayo.vector=false}
  * forces the scalar walk.
  */
 public final class Acceleration {

@@ -31,6 +31,21 @@ class AccelerationTest {
         if (width != null) {
             assertEquals(Integer.parseInt(width), rayo.geometry.accel.VectorSupport.WIDTH, Acceleration.describe());
         }
+        String floats = System.getProperty("rayo.vector.floatBoxes");
+        if (floats != null) {
+            assertEquals(Boolean.parseBoolean(floats), rayo.geometry.accel.VectorSupport.FLOAT_BOXES, Acceleration.describe());
+        }
+    }
+
+    @Test
+    void withFloatBoxTestsAMeshNearItsOriginIsEightWideAndWidenedAndOneFarFromItFourWide() {
+        if (!rayo.geometry.accel.VectorSupport.FLOAT_BOXES) {
+            return; // (the test asserts only what a run with float box tests builds; the other runs check their trees above)
+        }
+        WideBvh near = (WideBvh) TestMeshes.sphere(12, 24, 1).tree();
+        assertTrue(near.width == 8 && near.floatBoxes, "a sphere at the origin: 8 wide, boxes widened");
+        WideBvh far = (WideBvh) MeshBvhTest.offset(TestMeshes.sphere(12, 24, 3), 1e6).tree();
+        assertTrue(far.width == 4 && !far.floatBoxes, "a sphere a million radii away: 4 wide, double box tests");
     }
 
     @Test

@@ -257,8 +257,9 @@ class MeshBvhTest {
     void theCostCountsBoxesAndTriangles() {
         Mesh mesh = TestMeshes.sphere(24, 48, 1);
         Ray miss = new Ray(new Vector3(5, 5, 5), new Vector3(1, 0, 0));
-        // The binary walk tests the root's box; the wide one the root's children's, in one visit.
-        int missCost = mesh.tree() instanceof WideBvh wide ? wide.childCount(0) : 1;
+        // The binary walk tests the root's box; the wide one the root's children's, in one visit,
+        // unless it tests floats: then an origin this far (beyond 4 radii) meets the root's box first.
+        int missCost = mesh.tree() instanceof WideBvh wide && !wide.floatBoxes ? wide.childCount(0) : 1;
         assertEquals(missCost, mesh.traversalCost(miss), "a ray away from the root box tests the root's boxes only");
         Ray through = new Ray(new Vector3(0.01, 0.02, 5), new Vector3(0, 0, -1));
         int cost = mesh.traversalCost(through);
@@ -361,7 +362,10 @@ class MeshBvhTest {
         Vector3 from = new Vector3(min.x() - size.x() + 3 * size.x() * r.nextDouble(),
                 min.y() - size.y() + 3 * size.y() * r.nextDouble(), min.z() - size.z() + 3 * size.z() * r.nextDouble());
         Vector3 to;
-        int kind = r.nextInt(5);
+        int kind = r.nextInt(8);
+        if (kind >= 5) {
+            return extremeRay(r, kind, min, size, triangles);
+        }
         Triangle target = triangles[r.nextInt(triangles.length)];
         if (kind == 0 || target == null) {
             to = new Vector3(min.x() + size.x() * r.nextDouble(), min.y() + size.y() * r.nextDouble(),
@@ -384,6 +388,38 @@ class MeshBvhTest {
         }
         Vector3 d = to.subtract(from);
         return d.magnitude() > 0 ? new Ray(from, d.scale(0.25 + r.nextDouble())) : new Ray(from, Vector3.UNIT_Z);
+    }
+
+    /**
+     * The rays the 8-wide float box test sets up apart ({@code FloatBoxes}): from far away (40
+     * to 1000 sizes of the bounds) at a triangle's point; nearly along an axis with the other
+     * components {@code 10⁻¹⁷} or {@code 10⁻¹³} of the largest (taken as zero) or {@code 10⁻¹¹}
+     * (tested with their huge inverse); and of a direction scaled far down.
+     */
+    private static Ray extremeRay(SplittableRandom r, int kind, Vector3 min, Vector3 size, Triangle[] triangles) {
+        Triangle target = triangles[r.nextInt(triangles.length)];
+        Vector3 inside = new Vector3(min.x() + size.x() * r.nextDouble(), min.y() + size.y() * r.nextDouble(),
+                min.z() + size.z() * r.nextDouble());
+        Vector3 at = target == null ? inside : world(target, 0).scale(0.2).add(world(target, 1).scale(0.3))
+                .add(world(target, 2).scale(0.5));
+        if (kind == 5) {
+            Vector3 away = new Vector3(r.nextDouble() - 0.5, r.nextDouble() - 0.5, r.nextDouble() - 0.5);
+            double far = size.magnitude() * (40 + 960 * r.nextDouble());
+            Vector3 from = at.add(away.scale(far / Math.max(away.magnitude(), 1e-3)));
+            return new Ray(from, at.subtract(from));
+        }
+        if (kind == 6) {
+            double[] tiny = {1e-17, -6e-17, 1e-13, -3e-13, 1e-11, -2e-11, 0};
+            int axis = r.nextInt(3);
+            double[] d = {tiny[r.nextInt(tiny.length)], tiny[r.nextInt(tiny.length)], tiny[r.nextInt(tiny.length)]};
+            d[axis] = r.nextBoolean() ? 1 : -1;
+            Vector3 dir = new Vector3(d[0], d[1], d[2]);
+            // From outside the bounds along the axis, through a triangle's point.
+            return new Ray(at.subtract(dir.scale(size.magnitude() * (1 + r.nextDouble()))), dir);
+        }
+        Vector3 from = at.add(new Vector3(r.nextDouble() - 0.5, r.nextDouble() - 0.5, r.nextDouble() - 0.5)
+                .scale(3 * size.magnitude()));
+        return new Ray(from, at.subtract(from).scale(0x1p-50));
     }
 
     private static Vector3 world(Triangle t, int corner) {

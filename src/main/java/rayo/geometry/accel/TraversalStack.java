@@ -46,6 +46,16 @@ public final class TraversalStack {
 
     /** Scratch for the entry distances of one visit of {@link VectorWalk#walk8}. */
     public final double[] lanes = new double[WideBvh.MAX_WIDTH];
+    /** Scratch for the entry distances of one visit of {@link VectorWalk#walk8Float}. */
+    public final float[] floatLanes = new float[WideBvh.MAX_WIDTH];
+    /**
+     * The ray as {@link VectorWalk#walk8Float} tests it, set up by {@link FloatBoxes#setUp}:
+     * the float origin {@code ô} and inverse direction {@code î} (three each), then the least
+     * exit {@code t₁} a box must reach, all relative to the point at {@link #floatShift}.
+     */
+    public final float[] floatRay = new float[7];
+    /** Where on the ray {@link #floatRay}'s origin lies, {@code t_s}: 0 unless the origin is far ({@link FloatBoxes#MOVED}). */
+    public double floatShift;
 
     /** The winner record of the last walk over objects: the index of the object hit. */
     public int hitObject;

@@ -192,9 +192,28 @@ public final class TriangleBvh {
             return new TriangleBvh(positions, triangles, shift, null, null, false);
         }
         return VectorSupport.ENABLED
-                ? new TriangleBvh(positions, triangles, shift, null, WideBvh.collapse(tree, VectorSupport.WIDTH),
-                        copyCorners)
+                ? new TriangleBvh(positions, triangles, shift, null, wideTree(tree), copyCorners)
                 : new TriangleBvh(positions, triangles, shift, tree, null, copyCorners);
+    }
+
+    /**
+     * The wide tree the vector walk takes: {@link VectorSupport#WIDTH} wide; with
+     * {@link VectorSupport#FLOAT_BOXES}, 8 wide and widened for the float test when
+     * {@link FloatBoxes#treeTaken} takes the binary tree's root box, otherwise 4 wide (a mesh far
+     * from the origin of its coordinates, for its size, is walked with double box tests).
+     */
+    static WideBvh wideTree(BinaryBvh tree) {
+        if (!VectorSupport.FLOAT_BOXES) {
+            return WideBvh.collapse(tree, VectorSupport.WIDTH);
+        }
+        float[] root = tree.bounds; // (node 0, the root: six floats)
+        double extent = 0, size = 0;
+        for (int axis = 0; axis < 3; axis++) {
+            extent = Math.max(extent, Math.max(Math.abs(root[axis]), Math.abs(root[axis + 3])));
+            size = Math.max(size, root[axis + 3] - (double) root[axis]);
+        }
+        return FloatBoxes.treeTaken(extent, size) ? WideBvh.collapse(tree, 8).widenedForFloatBoxes()
+                : WideBvh.collapse(tree, 4);
     }
 
     /**
@@ -409,6 +428,16 @@ public final class TriangleBvh {
         if (bvh.width == 4) {
             return VectorWalk.walk4(this, bvh, order, corners, vertices, positions, triangles, ox, oy, oz, ix, iy, iz,
                     kx, ky, kz, okx, oky, okz, sx, sy, sz, maxDistance, anyHit, cost, stacks);
+        }
+        if (bvh.floatBoxes) {
+            int path = FloatBoxes.setUp(bvh, ox, oy, oz, dx, dy, dz, ix, iy, iz, maxDistance, stacks);
+            if (path == FloatBoxes.MISS) {
+                return finish(maxDistance, -1, 0, 0, anyHit, 1, cost, stacks); // (one box tested: the root's)
+            }
+            if (path != FloatBoxes.DOUBLES) {
+                return VectorWalk.walk8Float(this, bvh, order, corners, vertices, positions, triangles, ix, iy, iz,
+                        kx, ky, kz, okx, oky, okz, sx, sy, sz, maxDistance, anyHit, cost, stacks);
+            }
         }
         return VectorWalk.walk8(this, bvh, order, corners, vertices, positions, triangles, ox, oy, oz, ix, iy, iz,
                 kx, ky, kz, okx, oky, okz, sx, sy, sz, maxDistance, anyHit, cost, stacks);

@@ -20,11 +20,29 @@ public final class VectorSupport {
     public static final boolean ENABLED = decide();
 
     /**
-     * The children per node of the wide trees: 8 on a machine with 512-bit vectors (AVX-512),
-     * 4 with 256-bit ones (AVX2); {@code -Drayo.vector.width=4} or {@code 8} chooses. 0 when
-     * the vector walk is off.
+     * The JDK release from which an AVX2 machine walks the 8-wide tree with float box tests by
+     * default, 25: on JDK 17 that walk measured no faster than the 4-wide one with double tests,
+     * on JDK 25 1.07–1.16× (stop 23; the releases between were not measured).
+     */
+    public static final int FLOAT_BOXES_FROM = 25;
+
+    /**
+     * The children per node of the wide trees: 8 with 512-bit vectors (AVX-512: eight doubles in
+     * one operation); with 256-bit ones (AVX2), 8 from JDK {@value #FLOAT_BOXES_FROM} on (eight
+     * floats: {@link #FLOAT_BOXES}, where a mesh far from the origin of its coordinates, for its
+     * size, gets a 4-wide tree instead: {@link FloatBoxes#treeTaken}) and 4 before (four
+     * doubles); {@code -Drayo.vector.width=4} or {@code 8} chooses. 0 when the vector walk is off.
      */
     public static final int WIDTH = width();
+
+    /**
+     * Whether the 8-wide walk tests a node's boxes as eight floats in one 256-bit operation
+     * ({@link VectorWalk#walk8Float}: AVX2) rather than as eight doubles in one 512-bit operation
+     * ({@link VectorWalk#walk8}: AVX-512); {@code -Drayo.vector.floatBoxes=true} or {@code false}
+     * chooses. By default, floats where the machine has no 512-bit vectors. False when the
+     * vector walk is off or 4 wide.
+     */
+    public static final boolean FLOAT_BOXES = floatBoxes();
 
     /** Why the vector walk is on or off, in a sentence (for the renderer's banner and the README). */
     public static final String REASON = reason();
@@ -54,7 +72,24 @@ public final class VectorSupport {
             }
             return Integer.parseInt(asked);
         }
-        return VectorWalk.nativeTreeWidth();
+        // Eight doubles in one operation with AVX-512; with AVX2, eight floats from JDK 25 on
+        // (FLOAT_BOXES), and four doubles before, where JDK 17 ran the float walk no faster
+        // (docs/benchmarks.md, stop 23).
+        return VectorWalk.nativeTreeWidth() == 8 || Runtime.version().feature() >= FLOAT_BOXES_FROM ? 8 : 4;
+    }
+
+    private static boolean floatBoxes() {
+        if (WIDTH != 8) {
+            return false;
+        }
+        String asked = System.getProperty("rayo.vector.floatBoxes");
+        if (asked != null) {
+            if (!asked.equals("true") && !asked.equals("false")) {
+                throw new IllegalArgumentException("-Drayo.vector.floatBoxes must be true or false, not " + asked);
+            }
+            return Boolean.parseBoolean(asked);
+        }
+        return VectorWalk.nativeTreeWidth() < 8;
     }
 
     private static boolean moduleLoaded() {
@@ -63,7 +98,7 @@ public final class VectorSupport {
 
     private static String reason() {
         if (ENABLED) {
-            return WIDTH + "-wide BVH with Vector API box tests (" + MODULE + ")";
+            return WIDTH + "-wide BVH with Vector API box tests" + (FLOAT_BOXES ? " in floats" : "") + " (" + MODULE + ")";
         }
         if ("false".equalsIgnoreCase(System.getProperty("rayo.vector"))) {
             return "binary BVH with scalar box tests (-Drayo.vector=false)";

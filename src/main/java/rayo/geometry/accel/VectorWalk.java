@@ -8,9 +8,11 @@ import jdk.incubator.vector.VectorSpecies;
 
 /**
  * The box tests of a {@link WideBvh} node as one Vector API operation
- * ({@code jdk.incubator.vector}): four doubles (256 bits, AVX2) for a 4-wide node, in the
- * whole walk of a 4-wide tree ({@link #walk4}), and eight (512 bits, AVX-512) for an 8-wide
- * one ({@link #walk8}). The only class of rayo that
+ * ({@code jdk.incubator.vector}), in the whole walk of the tree: four doubles (256 bits) for a
+ * 4-wide node ({@link #walk4}), eight doubles (512 bits, AVX-512) for an 8-wide one
+ * ({@link #walk8}), or eight floats (256 bits, AVX2) for an 8-wide one ({@link #walk8Float},
+ * the AVX2 default from JDK 25 on; conservative through boxes widened once when the tree is
+ * built, so no box a ray meets is missed, and the answers are the same bit for bit). The only class of rayo that
  * names the incubator module: it is loaded only when {@link VectorSupport#ENABLED} says the
  * module is there, so without {@code --add-modules jdk.incubator.vector} nothing of it runs
  * and the scalar binary walk is used instead.
@@ -22,7 +24,8 @@ import jdk.incubator.vector.VectorSpecies;
  * child c is entered when t₀[c] ≤ t₁[c]·(1 + 2γ₃), t₀[c] ≤ cull and t₁[c] ≥ 0
  * </pre>
  * the same test as {@link BinaryBvh#entry} on the same float boxes (widened to doubles, so
- * exactly the same arithmetic, and the same plain comparisons for the maximum and minimum).
+ * exactly the same arithmetic, and the same plain comparisons for the maximum and minimum;
+ * {@link #walk8Float} makes it in floats, with its own bounds).
  * A NaN from {@code 0·∞} (a ray in a face plane of a box) is resolved as there: a miss on x,
  * no constraint on y and z; the boxes are strictly wider than what they hold, so no hit is
  * lost.
@@ -35,6 +38,15 @@ public final class VectorWalk {
     private static final VectorSpecies<Double> D8 = DoubleVector.SPECIES_512;
     private static final DoubleVector INFINITY4 = DoubleVector.broadcast(D4, Double.POSITIVE_INFINITY);
     private static final DoubleVector INFINITY8 = DoubleVector.broadcast(D8, Double.POSITIVE_INFINITY);
+    private static final FloatVector FLOAT_INFINITY8 = FloatVector.broadcast(F8, Float.POSITIVE_INFINITY);
+    /**
+     * How {@link #walk8Float} reads which children a visit entered: {@code VectorMask.toLong}
+     * (one {@code vmovmskps}) from JDK 25 on, a branch-free scan of the stored lanes before,
+     * where JDK 17 compiles {@code toLong} slowly (stop 22: 1.13× and 1.06× the walk with
+     * branches on camera rays; JDK 18 to 24 not measured). {@code -Drayo.vector.maskRead=toLong}
+     * or {@code scan} chooses.
+     */
+    static final boolean MASK_TO_LONG = maskToLong();
 
     private VectorWalk() {
     }
@@ -51,7 +63,7 @@ public final class VectorWalk {
         return DoubleVector.SPECIES_PREFERRED.vectorBitSize() >= D4.vectorBitSize();
     }
 
-    /** The widest tree this machine tests in one vector operation: 8 with 512-bit vectors (AVX-512), else 4. */
+    /** The widest tree whose boxes this machine tests as doubles in one vector operation: 8 with 512-bit vectors (AVX-512), else 4. */
     static int nativeTreeWidth() {
         return DoubleVector.SPECIES_PREFERRED.vectorBitSize() >= D8.vectorBitSize() ? 8 : 4;
     }
@@ -317,6 +329,177 @@ public final class VectorWalk {
         return mesh.finish(best, bestEntry, b1, b2, anyHit, tested, cost, stacks);
     }
 
+    /**
+     * {@link #walk8} with each visit's eight boxes tested as eight floats, one 256-bit operation
+     * (AVX2), where {@link #walk8} needs 512-bit vectors of doubles (AVX-512); chosen by
+     * {@link VectorSupport#FLOAT_BOXES}, for the trees {@link WideBvh#widenedForFloatBoxes}
+     * makes and the rays {@link FloatBoxes#setUp} takes, which sets up once per ray the float
+     * origin {@code ô}, inverse direction {@code î} and least exit {@code t_low}
+     * ({@link TraversalStack#floatRay}). For all eight children at once
+     * <pre>
+     * t₀ = max over axes of (near'_a − ô_a)·î_a,   t₁ = min over axes of (far'_a − ô_a)·î_a    (float arithmetic)
+     * child entered when t₀ ≤ t₁, t₀ ≤ cull and t₁ ≥ t_low
+     * </pre>
+     * on the tree's boxes, each widened on every side by
+     * {@code W = 2⁻²¹·(X + L) + 2⁻¹⁰⁰} when it was built ({@link FloatBoxes#widening}; the
+     * coordinates were within {@code ±X}, the float origins are within {@code ±L = 4X}).
+     * For a ray taken {@link FloatBoxes#AS_IS}, {@code ô = float(o)}, {@code t_low = 0} and
+     * {@code cull = ↑(best·CULL_SCALE)}. One whose origin is farther is {@link FloatBoxes#MOVED}:
+     * the same test from the point {@code P = o + t_s·d} on the ray ({@code ô = float(fma(t_s, d, o))}),
+     * whose distances are {@code t − t_s}, so {@code t_low = ↓(−t_s)} and
+     * {@code cull ≥ best·CULL_SCALE − t_s} ({@link FloatBoxes#cull(double, double)}).
+     * <b>Why nothing is lost.</b> Divided by {@code i_a}, a float distance is
+     * {@code (x' − P_a + (P_a − ô_a))(1 + δ)} with {@code |P_a − ô_a| ≤ (2⁻²⁴ + 2⁻⁵³)L} (the
+     * {@code fma}'s rounding, then the float's) and {@code |δ| ≤ 3·2⁻²⁴(1 + 2⁻²²)} (the
+     * difference, the product, and {@code 1/d} rounded to double then to float), so it is within
+     * {@code (2⁻²⁴ + 2⁻⁵³)L + 3·2⁻²⁴(1 + 2⁻²²)(X + W + 1.01L) < W} of the exact {@code x' − P_a}
+     * (a subnormal product loses at most {@code 2⁻¹⁵⁰}, less than {@code 2⁻¹⁰⁰|i_a|}, as
+     * {@code |î_a| ≥ 2⁻⁴⁰}). The widened near plane {@code x'} lies {@code W} before the box's
+     * own, so its float distance is at most the exact distance of the box's own near plane, and
+     * each far one at least the exact far one. So a box the ray meets in {@code [0, best]}
+     * (exact {@code t₀* ≤ t₁*}, {@code t₁* ≥ 0}, {@code t₀* ≤ best·CULL_SCALE}) gives
+     * {@code t₀ ≤ t₀* − t_s ≤ t₁* − t_s ≤ t₁}, {@code t₁ ≥ −t_s ≥ t_low} and {@code t₀ ≤ cull}: it
+     * is entered. Nothing is added to a visit for it.
+     * <b>Parallel axes.</b> With {@code d_a = 0}, {@code î_a = ±∞}: a point inside the slab
+     * rounds into it and lies strictly inside the widened one, giving {@code ∓∞} and {@code ±∞}
+     * (no constraint); a point outside it misses the box exactly, and whatever the float test
+     * gives then ({@code ±∞}, or NaN, which no comparison passes) is conservative. A component
+     * {@code 0 < |d_a| ≤ 2⁻⁴⁰·max|d|} is taken as zero too ({@link FloatBoxes#inverse}): where
+     * the ray meets a box, within {@code ±X}, it is at most {@code X + L} from {@code P} along
+     * the largest component's axis, so at most {@code 2⁻⁴⁰(X + L)} from {@code P_a} along this
+     * one, and {@code ô_a} is within {@code 2⁻²⁴L + 2⁻⁴⁰(X + L) < W} of the box's slab: strictly
+     * inside the widened one, no constraint, as for {@code d_a = 0}.
+     * The entries pushed are the float {@code t₀}, at most the exact entries less {@code t_s};
+     * the pops compare them with the same cull.
+     */
+    static double walk8Float(TriangleBvh mesh, WideBvh bvh, int[] order, double[] copy, long[] corners, double[][] pos,
+            int[][] tris, double ix, double iy, double iz, int kx, int ky, int kz, double okx,
+            double oky, double okz, double sx, double sy, double sz, double maxDistance, boolean anyHit, int[] cost,
+            TraversalStack stacks) {
+        int nx = bvh.nearX(ix), ny = bvh.nearY(iy), nz = bvh.nearZ(iz);
+        int fx = bvh.far(nx), fy = bvh.far(ny), fz = bvh.far(nz);
+        int sh = mesh.shift(), m = mesh.mask();
+        float[] box = bvh.boxes;
+        int[] kids = bvh.children;
+        int[] stack = stacks.triangles;
+        double[] entries = stacks.triangleEntries;
+        float[] lanes = stacks.floatLanes;
+        double[] found = anyHit ? null : stacks.foundBary;
+        float[] ray = stacks.floatRay;
+        FloatVector vox = FloatVector.broadcast(F8, ray[0]), voy = FloatVector.broadcast(F8, ray[1]);
+        FloatVector voz = FloatVector.broadcast(F8, ray[2]);
+        FloatVector vix = FloatVector.broadcast(F8, ray[3]), viy = FloatVector.broadcast(F8, ray[4]);
+        FloatVector viz = FloatVector.broadcast(F8, ray[5]);
+        float low = ray[6];
+        double shift = stacks.floatShift;
+        double best = maxDistance, b1 = 0, b2 = 0;
+        float cull = FloatBoxes.cull(best, shift);
+        int bestEntry = -1, tested = 0, top = 0, child = 0;
+        walk:
+        while (true) {
+            if (child >= 0) {
+                int node = child, base = 6 * 8 * node, first = 8 * node;
+                FloatVector t0 = larger(larger(FloatVector.fromArray(F8, box, base + nx).sub(vox).mul(vix),
+                        FloatVector.fromArray(F8, box, base + ny).sub(voy).mul(viy)),
+                        FloatVector.fromArray(F8, box, base + nz).sub(voz).mul(viz));
+                FloatVector t1 = smaller(smaller(FloatVector.fromArray(F8, box, base + fx).sub(vox).mul(vix),
+                        FloatVector.fromArray(F8, box, base + fy).sub(voy).mul(viy)),
+                        FloatVector.fromArray(F8, box, base + fz).sub(voz).mul(viz));
+                VectorMask<Float> entered = t0.compare(VectorOperators.LE, t1)
+                        .and(t0.compare(VectorOperators.LE, cull))
+                        .and(t1.compare(VectorOperators.GE, low));
+                if (cost != null) {
+                    tested += bvh.childCount(node);
+                }
+                if (entered.anyTrue()) {
+                    int bits = 0;
+                    if (MASK_TO_LONG) {
+                        t0.intoArray(lanes, 0);
+                        bits = (int) entered.toLong();
+                    } else {
+                        FLOAT_INFINITY8.blend(t0, entered).intoArray(lanes, 0);
+                        for (int c = 0; c < 8; c++) {
+                            bits |= (lanes[c] != Float.POSITIVE_INFINITY ? 1 : 0) << c;
+                        }
+                    }
+                    int pushed = top;
+                    int c = Integer.numberOfTrailingZeros(bits);
+                    bits &= bits - 1;
+                    double near = lanes[c];
+                    int next = kids[first + c];
+                    while (bits != 0) {
+                        c = Integer.numberOfTrailingZeros(bits);
+                        bits &= bits - 1;
+                        double e = lanes[c];
+                        if (anyHit || e < near) {
+                            stack[top] = next;
+                            entries[top++] = near;
+                            near = e;
+                            next = kids[first + c];
+                        } else {
+                            stack[top] = kids[first + c];
+                            entries[top++] = e;
+                        }
+                    }
+                    if (!anyHit && top - pushed > 1) {
+                        WideBvh.sortPushed(stack, entries, top, top - pushed);
+                    }
+                    child = next;
+                    continue;
+                }
+            } else {
+                // The same leaf loop as walk4's: each walk keeps its own copy inline, for the JIT.
+                for (int k = WideBvh.leafFirst(child), end = k + WideBvh.leafCount(child); k < end; k++) {
+                    int e = order[k], a, b, c;
+                    double[] p;
+                    if (copy != null) {
+                        p = copy;
+                        a = 9 * k;
+                        b = a + 3;
+                        c = a + 6;
+                    } else if (corners != null) {
+                        p = pos[e >>> sh];
+                        long v = corners[k];
+                        a = 3 * (int) (v & TriangleBvh.VERTEX_MASK);
+                        b = 3 * (int) (v >>> TriangleBvh.VERTEX_BITS & TriangleBvh.VERTEX_MASK);
+                        c = 3 * (int) (v >>> 2 * TriangleBvh.VERTEX_BITS);
+                    } else {
+                        int[] tri = tris[e >>> sh];
+                        int i = 3 * (e & m);
+                        p = pos[e >>> sh];
+                        a = 3 * tri[i];
+                        b = 3 * tri[i + 1];
+                        c = 3 * tri[i + 2];
+                    }
+                    tested++;
+                    double t = Watertight.intersect(p, a, b, c, kx, ky, kz, okx, oky, okz, sx, sy, sz, best, found);
+                    if (t != Double.POSITIVE_INFINITY && TriangleBvh.wins(t, e, best, bestEntry)) {
+                        best = t;
+                        bestEntry = e;
+                        if (anyHit) {
+                            break walk;
+                        }
+                        cull = FloatBoxes.cull(best, shift);
+                        b1 = found[0];
+                        b2 = found[1];
+                    }
+                }
+            }
+            // Pop the nearest pending child the ray still reaches before the best hit.
+            while (true) {
+                if (top == 0) {
+                    break walk;
+                }
+                top--;
+                if (entries[top] <= cull) {
+                    child = stack[top];
+                    break;
+                }
+            }
+        }
+        return mesh.finish(best, bestEntry, b1, b2, anyHit, tested, cost, stacks);
+    }
+
     /** Pushes {@code child} with its entry distance if it was entered ({@code entry} finite); returns the new top. */
     private static int push(int child, double entry, int[] stack, double[] entries, int top) {
         if (entry != Double.POSITIVE_INFINITY) {
@@ -324,6 +507,17 @@ public final class VectorWalk {
             entries[top++] = entry;
         }
         return top;
+    }
+
+    private static boolean maskToLong() {
+        String asked = System.getProperty("rayo.vector.maskRead");
+        if (asked != null) {
+            if (!asked.equals("toLong") && !asked.equals("scan")) {
+                throw new IllegalArgumentException("-Drayo.vector.maskRead must be toLong or scan, not " + asked);
+            }
+            return asked.equals("toLong");
+        }
+        return Runtime.version().feature() >= 25;
     }
 
     /**
@@ -337,6 +531,16 @@ public final class VectorWalk {
 
     /** {@code b} where {@code a > b}, else {@code a}: the comparison {@link BinaryBvh#entry} makes. */
     private static DoubleVector smaller(DoubleVector a, DoubleVector b) {
+        return a.blend(b, a.compare(VectorOperators.GT, b));
+    }
+
+    /** {@code b} where {@code a < b}, else {@code a}: {@link #larger(DoubleVector, DoubleVector)} on floats. */
+    private static FloatVector larger(FloatVector a, FloatVector b) {
+        return a.blend(b, a.compare(VectorOperators.LT, b));
+    }
+
+    /** {@code b} where {@code a > b}, else {@code a}: {@link #smaller(DoubleVector, DoubleVector)} on floats. */
+    private static FloatVector smaller(FloatVector a, FloatVector b) {
         return a.blend(b, a.compare(VectorOperators.GT, b));
     }
 

@@ -88,13 +88,110 @@ public final class WideBvh {
     public final int[] order;
     /** The most nodes a walk can keep pending: {@code w − 1} per level, plus the {@code w} of the last node. */
     public final int stackNeed;
+    /**
+     * Whether this tree's boxes are tested in floats ({@link VectorWalk#walk8Float}): an 8-wide
+     * tree made by {@link #widenedForFloatBoxes}, each box widened on every side by
+     * {@link FloatBoxes#widening}, which is what makes the float test conservative at no cost a
+     * visit. False for the trees {@link #collapse} makes, whose boxes are the binary tree's.
+     */
+    public final boolean floatBoxes;
+    /**
+     * {@code X}, the largest magnitude of a box coordinate before the widening (the empty
+     * slots' infinite boxes aside); 0 unless {@link #floatBoxes}.
+     */
+    public final double floatExtent;
+    /**
+     * The root's box, the union of its children's (widened) boxes, six floats as
+     * {@link BinaryBvh#bounds} holds them ({@code minX, minY, minZ, maxX, maxY, maxZ}): the
+     * test that sends a ray from far away straight to a miss, or moves its float origin
+     * ({@link FloatBoxes#FAR}). Null unless {@link #floatBoxes}.
+     */
+    final float[] rootBox;
 
     private WideBvh(int width, float[] boxes, int[] children, int[] order, int stackNeed) {
+        this(width, boxes, children, order, stackNeed, false, 0, null);
+    }
+
+    private WideBvh(int width, float[] boxes, int[] children, int[] order, int stackNeed, boolean floatBoxes,
+            double floatExtent, float[] rootBox) {
         this.width = width;
         this.boxes = boxes;
         this.children = children;
         this.order = order;
         this.stackNeed = stackNeed;
+        this.floatBoxes = floatBoxes;
+        this.floatExtent = floatExtent;
+        this.rootBox = rootBox;
+    }
+
+    /**
+     * {@code X}, the largest magnitude of a coordinate of this tree's boxes (the empty slots'
+     * infinite boxes aside: no ray meets them, in floats or doubles).
+     */
+    public double coordinateExtent() {
+        double extent = 0;
+        for (int slot = 0; slot < children.length; slot++) {
+            if (children[slot] != EMPTY) {
+                int at = 6 * width * (slot / width) + slot % width;
+                for (int face = 0; face < 6; face++) {
+                    extent = Math.max(extent, Math.abs(boxes[at + face * width]));
+                }
+            }
+        }
+        return extent;
+    }
+
+    /**
+     * The largest side of the root's box, the union of its children's boxes (0 for a tree of
+     * empty slots only).
+     */
+    public double rootSize() {
+        float[] root = rootUnion(boxes);
+        return Math.max(0, Math.max(root[3] - (double) root[0], Math.max(root[4] - (double) root[1],
+                root[5] - (double) root[2])));
+    }
+
+    /**
+     * This 8-wide tree with its boxes widened for the float test, a copy: each box of a child
+     * grown by {@code W = }{@link FloatBoxes#widening}{@code (X)} on every side, rounded outward
+     * to floats. The same nodes, slots and leaves; the double walks, which may meet the same
+     * boxes, lose nothing by it (a few millionths of the scene's size).
+     *
+     * @throws IllegalArgumentException if this tree is not 8 wide, or is already widened
+     */
+    public WideBvh widenedForFloatBoxes() {
+        if (width != MAX_WIDTH || floatBoxes) {
+            throw new IllegalArgumentException("only an 8-wide tree not yet widened is widened for float boxes");
+        }
+        double extent = coordinateExtent();
+        double w = FloatBoxes.widening(extent);
+        float[] widened = boxes.clone();
+        for (int slot = 0; slot < children.length; slot++) {
+            if (children[slot] != EMPTY) {
+                int at = 6 * width * (slot / width) + slot % width;
+                for (int axis = 0; axis < 3; axis++) {
+                    int lo = at + axis * width, hi = lo + 3 * width;
+                    widened[lo] = FloatBoxes.down(widened[lo] - w);
+                    widened[hi] = FloatBoxes.up(widened[hi] + w);
+                }
+            }
+        }
+        return new WideBvh(width, widened, children, order, stackNeed, true, extent, rootUnion(widened));
+    }
+
+    /** The union of the root's children's boxes in {@code boxes}, six floats. */
+    private float[] rootUnion(float[] boxes) {
+        float[] root = {Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY,
+            Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY};
+        for (int c = 0; c < width; c++) {
+            if (children[c] != EMPTY) {
+                for (int axis = 0; axis < 3; axis++) {
+                    root[axis] = Math.min(root[axis], boxes[axis * width + c]);
+                    root[3 + axis] = Math.max(root[3 + axis], boxes[(3 + axis) * width + c]);
+                }
+            }
+        }
+        return root;
     }
 
     /** The binary tree {@code binary} collapsed into one {@code width} wide (4 or 8), sharing its leaf order. */
