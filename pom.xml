@@ -224,7 +224,7 @@
             scalar binary walk, this one runs every test that reaches a BVH again with the Vector
             API module, so the vector walk meets the same brute-force, watertightness and Embree
             checks: the 8-wide tree, asked for with -Drayo.vector.width=8, its boxes tested in floats
-            (-Drayo.vector.floatBoxes=true: one 256-bit operation, the AVX2 default from JDK 25 on).
+            (-Drayo.vector.floatBoxes=true: one 256-bit operation, the AVX2 default since stop 23).
             The rays the float test cannot take (extreme origins or directions) go through the
             double walk here too.
           -->

@@ -20,18 +20,11 @@ public final class VectorSupport {
     public static final boolean ENABLED = decide();
 
     /**
-     * The JDK release from which an AVX2 machine walks the 8-wide tree with float box tests by
-     * default, 25: on JDK 17 that walk measured no faster than the 4-wide one with double tests,
-     * on JDK 25 1.07–1.16× (stop 23; the releases between were not measured).
-     */
-    public static final int FLOAT_BOXES_FROM = 25;
-
-    /**
-     * The children per node of the wide trees: 8 with 512-bit vectors (AVX-512: eight doubles in
-     * one operation); with 256-bit ones (AVX2), 8 from JDK {@value #FLOAT_BOXES_FROM} on (eight
-     * floats: {@link #FLOAT_BOXES}, where a mesh far from the origin of its coordinates, for its
-     * size, gets a 4-wide tree instead: {@link FloatBoxes#treeTaken}) and 4 before (four
-     * doubles); {@code -Drayo.vector.width=4} or {@code 8} chooses. 0 when the vector walk is off.
+     * The children per node of the wide trees: 8, eight boxes in one vector operation, as
+     * doubles with 512-bit vectors (AVX-512) or as floats with 256-bit ones (AVX2:
+     * {@link #FLOAT_BOXES}, where a mesh far from the origin of its coordinates, for its size,
+     * gets a 4-wide tree instead: {@link FloatBoxes#treeTaken}); {@code -Drayo.vector.width=4}
+     * or {@code 8} chooses. 0 when the vector walk is off.
      */
     public static final int WIDTH = width();
 
@@ -72,10 +65,7 @@ public final class VectorSupport {
             }
             return Integer.parseInt(asked);
         }
-        // Eight doubles in one operation with AVX-512; with AVX2, eight floats from JDK 25 on
-        // (FLOAT_BOXES), and four doubles before, where JDK 17 ran the float walk no faster
-        // (docs/benchmarks.md, stop 23).
-        return VectorWalk.nativeTreeWidth() == 8 || Runtime.version().feature() >= FLOAT_BOXES_FROM ? 8 : 4;
+        return 8; // (eight doubles in one operation with AVX-512, eight floats with AVX2: FLOAT_BOXES)
     }
 
     private static boolean floatBoxes() {

@@ -11,7 +11,7 @@ import jdk.incubator.vector.VectorSpecies;
  * ({@code jdk.incubator.vector}), in the whole walk of the tree: four doubles (256 bits) for a
  * 4-wide node ({@link #walk4}), eight doubles (512 bits, AVX-512) for an 8-wide one
  * ({@link #walk8}), or eight floats (256 bits, AVX2) for an 8-wide one ({@link #walk8Float},
- * the AVX2 default from JDK 25 on; conservative through boxes widened once when the tree is
+ * the AVX2 default since stop 23; conservative through boxes widened once when the tree is
  * built, so no box a ray meets is missed, and the answers are the same bit for bit). The only class of rayo that
  * names the incubator module: it is loaded only when {@link VectorSupport#ENABLED} says the
  * module is there, so without {@code --add-modules jdk.incubator.vector} nothing of it runs
@@ -39,14 +39,8 @@ public final class VectorWalk {
     private static final DoubleVector INFINITY4 = DoubleVector.broadcast(D4, Double.POSITIVE_INFINITY);
     private static final DoubleVector INFINITY8 = DoubleVector.broadcast(D8, Double.POSITIVE_INFINITY);
     private static final FloatVector FLOAT_INFINITY8 = FloatVector.broadcast(F8, Float.POSITIVE_INFINITY);
-    /**
-     * How {@link #walk8Float} reads which children a visit entered: {@code VectorMask.toLong}
-     * (one {@code vmovmskps}) from JDK 25 on, a branch-free scan of the stored lanes before,
-     * where JDK 17 compiles {@code toLong} slowly (stop 22: 1.13× and 1.06× the walk with
-     * branches on camera rays; JDK 18 to 24 not measured). {@code -Drayo.vector.maskRead=toLong}
-     * or {@code scan} chooses.
-     */
-    static final boolean MASK_TO_LONG = maskToLong();
+    /** The bits of {@code +∞}, which {@link #walk8Float}'s scan of the lanes compares with. */
+    private static final int INFINITY_BITS = Float.floatToRawIntBits(Float.POSITIVE_INFINITY);
 
     private VectorWalk() {
     }
@@ -412,15 +406,14 @@ public final class VectorWalk {
                     tested += bvh.childCount(node);
                 }
                 if (entered.anyTrue()) {
+                    // The entered lanes as bits: their entries, the others +∞, stored and scanned.
+                    // Compared as bits: a float comparison made into a value compiles, on JDK 17, to
+                    // a fix-up of the flags for NaN with pushf and popf; VectorMask.toLong instead
+                    // ran at 0.46× on JDK 17 and at 0.92–0.99× on JDK 25 (stop 23).
+                    FLOAT_INFINITY8.blend(t0, entered).intoArray(lanes, 0);
                     int bits = 0;
-                    if (MASK_TO_LONG) {
-                        t0.intoArray(lanes, 0);
-                        bits = (int) entered.toLong();
-                    } else {
-                        FLOAT_INFINITY8.blend(t0, entered).intoArray(lanes, 0);
-                        for (int c = 0; c < 8; c++) {
-                            bits |= (lanes[c] != Float.POSITIVE_INFINITY ? 1 : 0) << c;
-                        }
+                    for (int c = 0; c < 8; c++) {
+                        bits |= (Float.floatToRawIntBits(lanes[c]) != INFINITY_BITS ? 1 : 0) << c;
                     }
                     int pushed = top;
                     int c = Integer.numberOfTrailingZeros(bits);
@@ -507,17 +500,6 @@ public final class VectorWalk {
             entries[top++] = entry;
         }
         return top;
-    }
-
-    private static boolean maskToLong() {
-        String asked = System.getProperty("rayo.vector.maskRead");
-        if (asked != null) {
-            if (!asked.equals("toLong") && !asked.equals("scan")) {
-                throw new IllegalArgumentException("-Drayo.vector.maskRead must be toLong or scan, not " + asked);
-            }
-            return asked.equals("toLong");
-        }
-        return Runtime.version().feature() >= 25;
     }
 
     /**
