@@ -361,10 +361,12 @@ public final class VectorWalk {
      * {@code 0 < |d_a| ≤ 2⁻⁴⁰·max|d|} is taken as zero too ({@link FloatBoxes#inverse}): where
      * the ray meets a box, within {@code ±X}, it is at most {@code X + L} from {@code P} along
      * the largest component's axis, so at most {@code 2⁻⁴⁰(X + L)} from {@code P_a} along this
-     * one, and {@code ô_a} is within {@code 2⁻²⁴L + 2⁻⁴⁰(X + L) < W} of the box's slab: strictly
-     * inside the widened one, no constraint, as for {@code d_a = 0}.
+     * one, and {@code ô_a} is within {@code (2⁻²⁴ + 2⁻⁵³)L + 2⁻⁴⁰(X + L) < W} of the box's slab:
+     * strictly inside the widened one, no constraint, as for {@code d_a = 0}.
      * The entries pushed are the float {@code t₀}, at most the exact entries less {@code t_s};
-     * the pops compare them with the same cull.
+     * the pops compare them with the same cull. An entered child's {@code t₀} is never
+     * {@code +∞} (some axis is not parallel, and its distances are finite: at most
+     * {@code 2⁶¹·2⁴⁴} in magnitude), so the lanes not entered are marked by {@code +∞}.
      */
     static double walk8Float(TriangleBvh mesh, WideBvh bvh, int[] order, double[] copy, long[] corners, double[][] pos,
             int[][] tris, double ix, double iy, double iz, int kx, int ky, int kz, double okx,
