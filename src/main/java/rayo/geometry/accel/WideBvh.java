@@ -104,7 +104,7 @@ public final class WideBvh {
      * The root's box, the union of its children's (widened) boxes, six floats as
      * {@link BinaryBvh#bounds} holds them ({@code minX, minY, minZ, maxX, maxY, maxZ}): the
      * test that sends a ray from far away straight to a miss, or moves its float origin
-     * ({@link FloatBoxes#FAR}). Null unless {@link #floatBoxes}.
+     * ({@link FloatBoxes#MISS}, {@link FloatBoxes#MOVED}). Null unless {@link #floatBoxes}.
      */
     final float[] rootBox;
 
@@ -139,16 +139,6 @@ public final class WideBvh {
             }
         }
         return extent;
-    }
-
-    /**
-     * The largest side of the root's box, the union of its children's boxes (0 for a tree of
-     * empty slots only).
-     */
-    public double rootSize() {
-        float[] root = rootUnion(boxes);
-        return Math.max(0, Math.max(root[3] - (double) root[0], Math.max(root[4] - (double) root[1],
-                root[5] - (double) root[2])));
     }
 
     /**
