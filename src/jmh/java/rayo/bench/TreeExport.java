@@ -70,10 +70,20 @@ public final class TreeExport {
             out.writeBytes("RAYOTRE1");
             writeInt(out, wide.width);
             writeInt(out, wide.nodeCount());
-            ByteBuffer b = little(4 * wide.boxes.length);
-            b.asFloatBuffer().put(wide.boxes);
+            // The file keeps the layout the twin reads: all boxes, then all children.
+            int w = wide.width, n = wide.nodeCount();
+            float[] boxes = new float[6 * w * n];
+            int[] children = new int[w * n];
+            for (int node = 0; node < n; node++) {
+                System.arraycopy(wide.nodes, wide.base(node), boxes, 6 * w * node, 6 * w);
+                for (int c = 0; c < w; c++) {
+                    children[w * node + c] = wide.child(node, c);
+                }
+            }
+            ByteBuffer b = little(4 * boxes.length);
+            b.asFloatBuffer().put(boxes);
             out.write(b.array());
-            writeInts(out, wide.children);
+            writeInts(out, children);
             writeInt(out, order.length);
             writeInts(out, order);
             b = little(8 * vertices.length);

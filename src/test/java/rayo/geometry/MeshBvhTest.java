@@ -138,13 +138,13 @@ class MeshBvhTest {
         int w = wide.width;
         double cost = WideBvh.NODE_COST * area;
         for (int c = 0; c < w; c++) {
-            int child = wide.children[w * node + c];
+            int child = wide.child(node, c);
             if (child == WideBvh.EMPTY) {
                 continue;
             }
-            int b = 6 * w * node + c;
-            double dx = (double) wide.boxes[b + 3 * w] - wide.boxes[b], dy = (double) wide.boxes[b + 4 * w] - wide.boxes[b + w];
-            double dz = (double) wide.boxes[b + 5 * w] - wide.boxes[b + 2 * w];
+            double dx = (double) wide.box(node, 3, c) - wide.box(node, 0, c);
+            double dy = (double) wide.box(node, 4, c) - wide.box(node, 1, c);
+            double dz = (double) wide.box(node, 5, c) - wide.box(node, 2, c);
             double a = dx * dy + dy * dz + dz * dx;
             cost += child >= 0 ? wideCost(wide, child, a) : WideBvh.TRIANGLE_COST * a * WideBvh.leafCount(child);
         }
@@ -197,12 +197,14 @@ class MeshBvhTest {
         boolean emptySeen = false;
         double previousArea = Double.POSITIVE_INFINITY;
         for (int c = 0; c < w; c++) {
-            int child = wide.children[w * node + c];
-            int b = 6 * w * node + c;
+            int child = wide.child(node, c);
+            assertEquals(Float.floatToRawIntBits(wide.nodes[wide.base(node) + 6 * w + c]), child,
+                    "a child is stored in its node, after the boxes");
+            assertEquals(0, Float.floatToRawIntBits(wide.nodes[wide.base(node) + 7 * w + c]), "the node's padding is zeros");
             if (child != WideBvh.EMPTY) {
-                double dx = (double) wide.boxes[b + 3 * w] - wide.boxes[b];
-                double dy = (double) wide.boxes[b + 4 * w] - wide.boxes[b + w];
-                double dz = (double) wide.boxes[b + 5 * w] - wide.boxes[b + 2 * w];
+                double dx = (double) wide.box(node, 3, c) - wide.box(node, 0, c);
+                double dy = (double) wide.box(node, 4, c) - wide.box(node, 1, c);
+                double dz = (double) wide.box(node, 5, c) - wide.box(node, 2, c);
                 double area = dx * dy + dy * dz + dz * dx;
                 assertTrue(area <= previousArea, "node " + node + "'s slots are ordered largest box first: slot " + c
                         + " has area " + area + " after " + previousArea);
@@ -210,8 +212,10 @@ class MeshBvhTest {
             }
             if (child == WideBvh.EMPTY) {
                 emptySeen = true;
-                assertEquals(Float.POSITIVE_INFINITY, wide.boxes[b], "an empty slot's box is empty");
-                assertEquals(Float.NEGATIVE_INFINITY, wide.boxes[b + 3 * w], "an empty slot's box is empty");
+                for (int a = 0; a < 3; a++) {
+                    assertEquals(Float.POSITIVE_INFINITY, wide.box(node, a, c), "an empty slot's box is empty");
+                    assertEquals(Float.NEGATIVE_INFINITY, wide.box(node, 3 + a, c), "an empty slot's box is empty");
+                }
                 continue;
             }
             assertTrue(!emptySeen, "empty slots come last");
@@ -233,7 +237,7 @@ class MeshBvhTest {
                     Vector3 v = mesh.getVertex(mesh.getTriangleVertex(tri, corner));
                     double[] x = {v.x(), v.y(), v.z()};
                     for (int a = 0; a < 3; a++) {
-                        assertTrue(wide.boxes[b + w * a] < x[a] && x[a] < wide.boxes[b + 3 * w + w * a],
+                        assertTrue(wide.box(node, a, c) < x[a] && x[a] < wide.box(node, 3 + a, c),
                                 "the child box strictly contains triangle " + tri);
                     }
                 }

@@ -60,11 +60,16 @@ class RaysFromBoxFacesTest {
     private static float[] faces(Mesh mesh) {
         if (mesh.tree() instanceof WideBvh wide) {
             // (Empty slots hold boxes no ray enters: not finite.)
-            float[] finite = new float[wide.boxes.length];
+            float[] finite = new float[6 * wide.width * wide.nodeCount()];
             int n = 0;
-            for (float f : wide.boxes) {
-                if (Float.isFinite(f)) {
-                    finite[n++] = f;
+            for (int node = 0; node < wide.nodeCount(); node++) {
+                for (int face = 0; face < 6; face++) {
+                    for (int c = 0; c < wide.width; c++) {
+                        float f = wide.box(node, face, c);
+                        if (Float.isFinite(f)) {
+                            finite[n++] = f;
+                        }
+                    }
                 }
             }
             return java.util.Arrays.copyOf(finite, n);

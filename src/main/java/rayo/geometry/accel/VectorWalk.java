@@ -85,8 +85,7 @@ public final class VectorWalk {
         int nx = bvh.nearX(ix), ny = bvh.nearY(iy), nz = bvh.nearZ(iz);
         int fx = bvh.far(nx), fy = bvh.far(ny), fz = bvh.far(nz);
         int sh = mesh.shift(), m = mesh.mask();
-        float[] box = bvh.boxes;
-        int[] kids = bvh.children;
+        float[] nodes = bvh.nodes;
         int[] stack = stacks.triangles;
         double[] entries = stacks.triangleEntries;
         double[] found = anyHit ? null : stacks.foundBary;
@@ -100,11 +99,11 @@ public final class VectorWalk {
         walk:
         while (true) {
             if (child >= 0) {
-                int node = child, base = 6 * 4 * node, first = 4 * node;
-                DoubleVector t0 = larger(larger(load4(box, base + nx).sub(vox).mul(vix),
-                        load4(box, base + ny).sub(voy).mul(viy)), load4(box, base + nz).sub(voz).mul(viz));
-                DoubleVector t1 = smaller(smaller(load4(box, base + fx).sub(vox).mul(vix),
-                        load4(box, base + fy).sub(voy).mul(viy)), load4(box, base + fz).sub(voz).mul(viz));
+                int node = child, base = 32 * node, first = base + 24; // (the node's children follow its boxes)
+                DoubleVector t0 = larger(larger(load4(nodes, base + nx).sub(vox).mul(vix),
+                        load4(nodes, base + ny).sub(voy).mul(viy)), load4(nodes, base + nz).sub(voz).mul(viz));
+                DoubleVector t1 = smaller(smaller(load4(nodes, base + fx).sub(vox).mul(vix),
+                        load4(nodes, base + fy).sub(voy).mul(viy)), load4(nodes, base + fz).sub(voz).mul(viz));
                 VectorMask<Double> entered = t0.compare(VectorOperators.LE, t1.mul(WideBvh.EXIT_SCALE))
                         .and(t0.compare(VectorOperators.LE, cull))
                         .and(t1.compare(VectorOperators.GE, 0));
@@ -114,7 +113,8 @@ public final class VectorWalk {
                 if (entered.anyTrue()) {
                     DoubleVector entry = INFINITY4.blend(t0, entered);
                     double e0 = entry.lane(0), e1 = entry.lane(1), e2 = entry.lane(2), e3 = entry.lane(3);
-                    int k0 = kids[first], k1 = kids[first + 1], k2 = kids[first + 2], k3 = kids[first + 3];
+                    int k0 = child(nodes, first), k1 = child(nodes, first + 1);
+                    int k2 = child(nodes, first + 2), k3 = child(nodes, first + 3);
                     if (!anyHit) {
                         // Farthest first (a network of five compare-exchanges): the nearest ends in lane 3.
                         double t;
@@ -212,8 +212,7 @@ public final class VectorWalk {
         int nx = bvh.nearX(ix), ny = bvh.nearY(iy), nz = bvh.nearZ(iz);
         int fx = bvh.far(nx), fy = bvh.far(ny), fz = bvh.far(nz);
         int sh = mesh.shift(), m = mesh.mask();
-        float[] box = bvh.boxes;
-        int[] kids = bvh.children;
+        float[] nodes = bvh.nodes;
         int[] stack = stacks.triangles;
         double[] entries = stacks.triangleEntries;
         double[] lanes = stacks.lanes;
@@ -228,11 +227,11 @@ public final class VectorWalk {
         walk:
         while (true) {
             if (child >= 0) {
-                int node = child, base = 6 * 8 * node, first = 8 * node;
-                DoubleVector t0 = larger(larger(load8(box, base + nx).sub(vox).mul(vix),
-                        load8(box, base + ny).sub(voy).mul(viy)), load8(box, base + nz).sub(voz).mul(viz));
-                DoubleVector t1 = smaller(smaller(load8(box, base + fx).sub(vox).mul(vix),
-                        load8(box, base + fy).sub(voy).mul(viy)), load8(box, base + fz).sub(voz).mul(viz));
+                int node = child, base = 64 * node, first = base + 48; // (the node's children follow its boxes)
+                DoubleVector t0 = larger(larger(load8(nodes, base + nx).sub(vox).mul(vix),
+                        load8(nodes, base + ny).sub(voy).mul(viy)), load8(nodes, base + nz).sub(voz).mul(viz));
+                DoubleVector t1 = smaller(smaller(load8(nodes, base + fx).sub(vox).mul(vix),
+                        load8(nodes, base + fy).sub(voy).mul(viy)), load8(nodes, base + fz).sub(voz).mul(viz));
                 VectorMask<Double> entered = t0.compare(VectorOperators.LE, t1.mul(WideBvh.EXIT_SCALE))
                         .and(t0.compare(VectorOperators.LE, cull))
                         .and(t1.compare(VectorOperators.GE, 0));
@@ -254,13 +253,13 @@ public final class VectorWalk {
                                 stack[top] = next;
                                 entries[top++] = near;
                             } else {
-                                stack[top] = kids[first + c];
+                                stack[top] = child(nodes, first + c);
                                 entries[top++] = e;
                                 continue;
                             }
                         }
                         near = e;
-                        next = kids[first + c];
+                        next = child(nodes, first + c);
                     }
                     if (near != Double.POSITIVE_INFINITY) { // else entered only at +∞: nothing there
                         if (!anyHit && top - pushed > 1) {
@@ -375,8 +374,7 @@ public final class VectorWalk {
         int nx = bvh.nearX(ix), ny = bvh.nearY(iy), nz = bvh.nearZ(iz);
         int fx = bvh.far(nx), fy = bvh.far(ny), fz = bvh.far(nz);
         int sh = mesh.shift(), m = mesh.mask();
-        float[] box = bvh.boxes;
-        int[] kids = bvh.children;
+        float[] nodes = bvh.nodes;
         int[] stack = stacks.triangles;
         double[] entries = stacks.triangleEntries;
         float[] lanes = stacks.floatLanes;
@@ -394,13 +392,13 @@ public final class VectorWalk {
         walk:
         while (true) {
             if (child >= 0) {
-                int node = child, base = 6 * 8 * node, first = 8 * node;
-                FloatVector t0 = larger(larger(FloatVector.fromArray(F8, box, base + nx).sub(vox).mul(vix),
-                        FloatVector.fromArray(F8, box, base + ny).sub(voy).mul(viy)),
-                        FloatVector.fromArray(F8, box, base + nz).sub(voz).mul(viz));
-                FloatVector t1 = smaller(smaller(FloatVector.fromArray(F8, box, base + fx).sub(vox).mul(vix),
-                        FloatVector.fromArray(F8, box, base + fy).sub(voy).mul(viy)),
-                        FloatVector.fromArray(F8, box, base + fz).sub(voz).mul(viz));
+                int node = child, base = 64 * node, first = base + 48; // (the node's children follow its boxes)
+                FloatVector t0 = larger(larger(FloatVector.fromArray(F8, nodes, base + nx).sub(vox).mul(vix),
+                        FloatVector.fromArray(F8, nodes, base + ny).sub(voy).mul(viy)),
+                        FloatVector.fromArray(F8, nodes, base + nz).sub(voz).mul(viz));
+                FloatVector t1 = smaller(smaller(FloatVector.fromArray(F8, nodes, base + fx).sub(vox).mul(vix),
+                        FloatVector.fromArray(F8, nodes, base + fy).sub(voy).mul(viy)),
+                        FloatVector.fromArray(F8, nodes, base + fz).sub(voz).mul(viz));
                 VectorMask<Float> entered = t0.compare(VectorOperators.LE, t1)
                         .and(t0.compare(VectorOperators.LE, cull))
                         .and(t1.compare(VectorOperators.GE, low));
@@ -421,7 +419,7 @@ public final class VectorWalk {
                     int c = Integer.numberOfTrailingZeros(bits);
                     bits &= bits - 1;
                     double near = lanes[c];
-                    int next = kids[first + c];
+                    int next = child(nodes, first + c);
                     while (bits != 0) {
                         c = Integer.numberOfTrailingZeros(bits);
                         bits &= bits - 1;
@@ -430,9 +428,9 @@ public final class VectorWalk {
                             stack[top] = next;
                             entries[top++] = near;
                             near = e;
-                            next = kids[first + c];
+                            next = child(nodes, first + c);
                         } else {
-                            stack[top] = kids[first + c];
+                            stack[top] = child(nodes, first + c);
                             entries[top++] = e;
                         }
                     }
@@ -493,6 +491,11 @@ public final class VectorWalk {
             }
         }
         return mesh.finish(best, bestEntry, b1, b2, anyHit, tested, cost, stacks);
+    }
+
+    /** The child stored at {@code at} in a tree's {@link WideBvh#nodes}: the int of the float's bits. */
+    private static int child(float[] nodes, int at) {
+        return Float.floatToRawIntBits(nodes[at]);
     }
 
     /** Pushes {@code child} with its entry distance if it was entered ({@code entry} finite); returns the new top. */

@@ -7,18 +7,27 @@ package rayo.geometry.accel;
  * holds the boxes of up to {@code w} children side by side, so one visit tests {@code w}
  * boxes at once and a ray walks far fewer nodes than in the binary tree.
  *
- * <p>Node {@code n} takes
+ * <p>Node {@code n} takes the {@code 8w} floats ({@code 32w} bytes) of
+ * {@code nodes[8wn .. 8wn+8w−1]}, at {@link #base(int)}:
  * <ul>
- * <li>{@code boxes[6wn .. 6wn+6w−1]}, the children's boxes "structure of arrays":
- *     {@code minX[0..w−1], minY[..], minZ[..], maxX[..], maxY[..], maxZ[..]} as floats,
- *     rounded outward as {@link BvhBuilder} rounds them ({@code 24w} bytes);</li>
- * <li>{@code children[wn .. wn+w−1]}: {@code c ≥ 0} is an inner node, {@code c < 0} a leaf of
+ * <li>{@code 6w} floats, the children's boxes "structure of arrays":
+ *     {@code minX[0..w−1], minY[..], minZ[..], maxX[..], maxY[..], maxZ[..]}, rounded outward
+ *     as {@link BvhBuilder} rounds them ({@code 24w} bytes);</li>
+ * <li>{@code w} children ({@link #child(int, int)}), stored as the float of the same bits
+ *     ({@link Float#intBitsToFloat}): {@code c ≥ 0} is an inner node, {@code c < 0} a leaf of
  *     {@link #leafCount(int) count} primitives at {@link #leafFirst(int) first} in the leaf
  *     order; an empty slot is {@link #EMPTY}, with an empty box that no ray meets
- *     ({@code min = +∞}, {@code max = −∞}) ({@code 4w} bytes).</li>
+ *     ({@code min = +∞}, {@code max = −∞}) ({@code 4w} bytes);</li>
+ * <li>{@code w} floats of zeros, which make the node's size a power of two.</li>
  * </ul>
- * {@code 28w} bytes per node. {@code order[first .. first+count−1]} are the primitive ids of
- * a leaf. The root is node 0; a tree of a single leaf is a root with that leaf in slot 0.
+ * The children sit in the node's own cache lines: a walk reads a child's index right after its
+ * node's boxes, and from an array of their own that was a second wait on memory, one that could
+ * start only once the box test had picked the child (stop 24: on the 8-wide float walk, 1.03–1.04×
+ * on camera rays, 1.04–1.09× on incoherent ones, 1.08–1.11× on shadow segments, in one JVM).
+ * The padding keeps each 8-wide node on the four lines its boxes span anyway (an array this
+ * large starts 16 bytes into a line: at a 224-byte stride every other node would span five).
+ * {@code order[first .. first+count−1]} are the primitive ids of a leaf. The root is node 0;
+ * a tree of a single leaf is a root with that leaf in slot 0.
  *
  * <p><b>Collapsing</b>: the optimal collapse of Ylitie, Karras and Laine ("Efficient
  * Incoherent Ray Traversal on GPUs Through Compressed Wide BVHs", HPG 2017). Each subtree of
@@ -80,10 +89,8 @@ public final class WideBvh {
 
     /** The children per node, {@code w}: 4 or 8. */
     public final int width;
-    /** The children's boxes, {@code 6w} floats per node (see the class comment). */
-    public final float[] boxes;
-    /** The children, {@code w} per node: inner node index, leaf code, or {@link #EMPTY}. */
-    public final int[] children;
+    /** The nodes, {@code 8w} floats each: their children's boxes, the children, padding (see the class comment). */
+    public final float[] nodes;
     /** The primitive ids in leaf order. */
     public final int[] order;
     /** The most nodes a walk can keep pending: {@code w − 1} per level, plus the {@code w} of the last node. */
@@ -108,15 +115,14 @@ public final class WideBvh {
      */
     final float[] rootBox;
 
-    private WideBvh(int width, float[] boxes, int[] children, int[] order, int stackNeed) {
-        this(width, boxes, children, order, stackNeed, false, 0, null);
+    private WideBvh(int width, float[] nodes, int[] order, int stackNeed) {
+        this(width, nodes, order, stackNeed, false, 0, null);
     }
 
-    private WideBvh(int width, float[] boxes, int[] children, int[] order, int stackNeed, boolean floatBoxes,
+    private WideBvh(int width, float[] nodes, int[] order, int stackNeed, boolean floatBoxes,
             double floatExtent, float[] rootBox) {
         this.width = width;
-        this.boxes = boxes;
-        this.children = children;
+        this.nodes = nodes;
         this.order = order;
         this.stackNeed = stackNeed;
         this.floatBoxes = floatBoxes;
@@ -130,11 +136,12 @@ public final class WideBvh {
      */
     public double coordinateExtent() {
         double extent = 0;
-        for (int slot = 0; slot < children.length; slot++) {
-            if (children[slot] != EMPTY) {
-                int at = 6 * width * (slot / width) + slot % width;
-                for (int face = 0; face < 6; face++) {
-                    extent = Math.max(extent, Math.abs(boxes[at + face * width]));
+        for (int node = 0; node < nodeCount(); node++) {
+            for (int c = 0; c < width; c++) {
+                if (child(node, c) != EMPTY) {
+                    for (int face = 0; face < 6; face++) {
+                        extent = Math.max(extent, Math.abs(box(node, face, c)));
+                    }
                 }
             }
         }
@@ -155,29 +162,30 @@ public final class WideBvh {
         }
         double extent = coordinateExtent();
         double w = FloatBoxes.widening(extent);
-        float[] widened = boxes.clone();
-        for (int slot = 0; slot < children.length; slot++) {
-            if (children[slot] != EMPTY) {
-                int at = 6 * width * (slot / width) + slot % width;
-                for (int axis = 0; axis < 3; axis++) {
-                    int lo = at + axis * width, hi = lo + 3 * width;
-                    widened[lo] = FloatBoxes.down(widened[lo] - w);
-                    widened[hi] = FloatBoxes.up(widened[hi] + w);
+        float[] widened = nodes.clone();
+        for (int node = 0; node < nodeCount(); node++) {
+            for (int c = 0; c < width; c++) {
+                if (child(node, c) != EMPTY) {
+                    for (int axis = 0; axis < 3; axis++) {
+                        int lo = base(node) + axis * width + c, hi = lo + 3 * width;
+                        widened[lo] = FloatBoxes.down(widened[lo] - w);
+                        widened[hi] = FloatBoxes.up(widened[hi] + w);
+                    }
                 }
             }
         }
-        return new WideBvh(width, widened, children, order, stackNeed, true, extent, rootUnion(widened));
+        return new WideBvh(width, widened, order, stackNeed, true, extent, rootUnion(widened));
     }
 
-    /** The union of the root's children's boxes in {@code boxes}, six floats. */
-    private float[] rootUnion(float[] boxes) {
+    /** The union of the root's children's boxes in {@code nodes} (laid out as {@link #nodes}), six floats. */
+    private float[] rootUnion(float[] nodes) {
         float[] root = {Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY,
             Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY};
         for (int c = 0; c < width; c++) {
-            if (children[c] != EMPTY) {
+            if (child(0, c) != EMPTY) { // (the root's base is 0)
                 for (int axis = 0; axis < 3; axis++) {
-                    root[axis] = Math.min(root[axis], boxes[axis * width + c]);
-                    root[3 + axis] = Math.max(root[3 + axis], boxes[(3 + axis) * width + c]);
+                    root[axis] = Math.min(root[axis], nodes[axis * width + c]);
+                    root[3 + axis] = Math.max(root[3 + axis], nodes[(3 + axis) * width + c]);
                 }
             }
         }
@@ -200,21 +208,42 @@ public final class WideBvh {
         } else {
             c.fill(c.newNode(), 0, 0);
         }
-        int n = c.count;
-        return new WideBvh(width, java.util.Arrays.copyOf(c.boxes, 6 * width * n),
-                java.util.Arrays.copyOf(c.children, width * n), binary.order, (width - 1) * (c.depth + 1) + width);
+        return new WideBvh(width, c.nodes(), binary.order, (width - 1) * (c.depth + 1) + width);
     }
 
     /** The number of nodes. */
     public int nodeCount() {
-        return children.length / width;
+        return nodes.length / stride(width);
+    }
+
+    /** The floats of a node of a {@code width}-wide tree: {@code 8w} (see the class comment). */
+    static int stride(int width) {
+        return 8 * width;
+    }
+
+    /** Where node {@code node} starts in {@link #nodes}: {@code 8w·node}; its boxes' faces are {@code w} floats apart. */
+    public int base(int node) {
+        return stride(width) * node;
+    }
+
+    /** Child {@code c} of node {@code node}: an inner node's index, a leaf's code, or {@link #EMPTY}. */
+    public int child(int node, int c) {
+        return Float.floatToRawIntBits(nodes[base(node) + 6 * width + c]);
+    }
+
+    /**
+     * Face {@code face} of child {@code c}'s box in node {@code node}: {@code minX, minY, minZ,
+     * maxX, maxY, maxZ} for {@code face = 0 .. 5}.
+     */
+    public float box(int node, int face, int c) {
+        return nodes[base(node) + face * width + c];
     }
 
     /** The children of node {@code node} that are not empty slots: the boxes a visit of it tests. */
     public int childCount(int node) {
         int n = 0;
         for (int c = 0; c < width; c++) {
-            n += children[width * node + c] == EMPTY ? 0 : 1;
+            n += child(node, c) == EMPTY ? 0 : 1;
         }
         return n;
     }
@@ -297,6 +326,28 @@ public final class WideBvh {
             this.w = width;
             this.boxes = new float[6 * width * capacity];
             this.children = new int[width * capacity];
+        }
+
+        /**
+         * The nodes packed as {@link WideBvh#nodes} holds them. The children go in as the
+         * floats of the same bits, read back to check them: Java lets a processor change a
+         * signalling NaN's bits on the way through a float (none of HotSpot's 64-bit ones does).
+         */
+        float[] nodes() {
+            int stride = stride(w);
+            float[] nodes = new float[stride * count];
+            for (int node = 0; node < count; node++) {
+                System.arraycopy(boxes, 6 * w * node, nodes, stride * node, 6 * w);
+                for (int c = 0; c < w; c++) {
+                    int code = children[w * node + c], at = stride * node + 6 * w + c;
+                    nodes[at] = Float.intBitsToFloat(code);
+                    if (Float.floatToRawIntBits(nodes[at]) != code) {
+                        throw new IllegalStateException("this JVM changes the bits of the float NaN " + Integer.toHexString(code)
+                                + ", which the tree's nodes store their children in");
+                    }
+                }
+            }
+            return nodes;
         }
 
         int newNode() {

@@ -83,26 +83,30 @@ class FloatBoxWalkTest {
             WideBvh wide = plain.widenedForFloatBoxes();
             assertTrue(wide.floatBoxes);
             assertEquals(plain.coordinateExtent(), wide.floatExtent, "X is measured before the widening");
-            assertTrue(wide.children == plain.children && wide.order == plain.order, "the same nodes and leaves");
+            assertTrue(wide.order == plain.order && wide.nodeCount() == plain.nodeCount(), "the same nodes and leaves");
+            for (int node = 0; node < wide.nodeCount(); node++) {
+                for (int c = 0; c < 8; c++) {
+                    assertEquals(plain.child(node, c), wide.child(node, c), "the same children");
+                }
+            }
             double w = FloatBoxes.widening(wide.floatExtent);
             // Every leaf box holds the boxes of its primitives grown by W on every side.
             double[] input = inputBoxes(at);
             int leaves = 0;
-            for (int slot = 0; slot < wide.children.length; slot++) {
-                int child = wide.children[slot];
+            for (int slot = 0; slot < 8 * wide.nodeCount(); slot++) {
+                int node = slot / 8, c = slot % 8, child = wide.child(node, c);
                 if (child == WideBvh.EMPTY) {
-                    assertEquals(Float.POSITIVE_INFINITY, wide.boxes[48 * (slot / 8) + slot % 8], "an empty slot stays empty");
+                    assertEquals(Float.POSITIVE_INFINITY, wide.box(node, 0, c), "an empty slot stays empty");
                     continue;
                 }
                 if (!WideBvh.isLeaf(child)) {
                     continue;
                 }
                 leaves++;
-                int node = slot / 8, c = slot % 8;
                 for (int k = WideBvh.leafFirst(child), end = k + WideBvh.leafCount(child); k < end; k++) {
                     int p = wide.order[k];
                     for (int axis = 0; axis < 3; axis++) {
-                        float lo = wide.boxes[48 * node + axis * 8 + c], hi = wide.boxes[48 * node + (axis + 3) * 8 + c];
+                        float lo = wide.box(node, axis, c), hi = wide.box(node, axis + 3, c);
                         assertTrue(lo <= input[6 * p + axis] - w && hi >= input[6 * p + 3 + axis] + w,
                                 "leaf slot " + slot + ", primitive " + p + ", axis " + axis + ": not widened by W = " + w);
                     }
@@ -111,9 +115,9 @@ class FloatBoxWalkTest {
             assertTrue(leaves > 0);
             for (int axis = 0; axis < 3; axis++) {
                 for (int c = 0; c < 8; c++) {
-                    if (wide.children[c] != WideBvh.EMPTY) {
-                        assertTrue(wide.rootBox[axis] <= wide.boxes[axis * 8 + c]
-                                && wide.rootBox[3 + axis] >= wide.boxes[(3 + axis) * 8 + c], "the root's box holds its children's");
+                    if (wide.child(0, c) != WideBvh.EMPTY) {
+                        assertTrue(wide.rootBox[axis] <= wide.box(0, axis, c)
+                                && wide.rootBox[3 + axis] >= wide.box(0, 3 + axis, c), "the root's box holds its children's");
                     }
                 }
             }
@@ -137,8 +141,10 @@ class FloatBoxWalkTest {
         double[] boxes = inputBoxes(at);
         WideBvh wide = WideBvh.collapse(BvhBuilder.build(boxes, ids(boxes.length / 6)), width);
         int empty = 0;
-        for (int c : wide.children) {
-            empty += c == WideBvh.EMPTY ? 1 : 0;
+        for (int node = 0; node < wide.nodeCount(); node++) {
+            for (int c = 0; c < width; c++) {
+                empty += wide.child(node, c) == WideBvh.EMPTY ? 1 : 0;
+            }
         }
         assertTrue(empty > 0, "the tree must have empty slots for the check to mean something");
         return wide;
