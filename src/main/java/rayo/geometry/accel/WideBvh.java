@@ -22,8 +22,8 @@ package rayo.geometry.accel;
  * </ul>
  * The children sit in the node's own cache lines: a walk reads a child's index right after its
  * node's boxes, and from an array of their own that was a second wait on memory, one that could
- * start only once the box test had picked the child (stop 24: on the 8-wide float walk, 1.03–1.04×
- * on camera rays, 1.04–1.09× on incoherent ones, 1.08–1.11× on shadow segments, in one JVM).
+ * start only once the box test had picked the child (stop 24: the 8-wide float walk 1.04–1.2× as
+ * fast on camera rays, incoherent rays and shadow segments in one JVM, docs/benchmarks.md).
  * The padding keeps each 8-wide node on the four lines its boxes span anyway (an array this
  * large starts 16 bytes into a line: at a 224-byte stride every other node would span five).
  * {@code order[first .. first+count−1]} are the primitive ids of a leaf. The root is node 0;
