@@ -99,7 +99,7 @@ public final class VectorWalk {
         walk:
         while (true) {
             if (child >= 0) {
-                int node = child, base = 32 * node, first = base + 24; // (the node's children follow its boxes)
+                int node = child, base = 32 * node, first = base + 24; // (WideBvh.childAt: the children follow the boxes)
                 DoubleVector t0 = larger(larger(load4(nodes, base + nx).sub(vox).mul(vix),
                         load4(nodes, base + ny).sub(voy).mul(viy)), load4(nodes, base + nz).sub(voz).mul(viz));
                 DoubleVector t1 = smaller(smaller(load4(nodes, base + fx).sub(vox).mul(vix),
@@ -227,7 +227,7 @@ public final class VectorWalk {
         walk:
         while (true) {
             if (child >= 0) {
-                int node = child, base = 64 * node, first = base + 48; // (the node's children follow its boxes)
+                int node = child, base = 64 * node, first = base + 48; // (WideBvh.childAt: the children follow the boxes)
                 DoubleVector t0 = larger(larger(load8(nodes, base + nx).sub(vox).mul(vix),
                         load8(nodes, base + ny).sub(voy).mul(viy)), load8(nodes, base + nz).sub(voz).mul(viz));
                 DoubleVector t1 = smaller(smaller(load8(nodes, base + fx).sub(vox).mul(vix),
@@ -392,7 +392,7 @@ public final class VectorWalk {
         walk:
         while (true) {
             if (child >= 0) {
-                int node = child, base = 64 * node, first = base + 48; // (the node's children follow its boxes)
+                int node = child, base = 64 * node, first = base + 48; // (WideBvh.childAt: the children follow the boxes)
                 FloatVector t0 = larger(larger(FloatVector.fromArray(F8, nodes, base + nx).sub(vox).mul(vix),
                         FloatVector.fromArray(F8, nodes, base + ny).sub(voy).mul(viy)),
                         FloatVector.fromArray(F8, nodes, base + nz).sub(voz).mul(viz));

@@ -182,7 +182,7 @@ public final class WideBvh {
         float[] root = {Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY, Float.POSITIVE_INFINITY,
             Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY, Float.NEGATIVE_INFINITY};
         for (int c = 0; c < width; c++) {
-            if (child(0, c) != EMPTY) { // (the root's base is 0)
+            if (Float.floatToRawIntBits(nodes[childAt(width, 0, c)]) != EMPTY) {
                 for (int axis = 0; axis < 3; axis++) {
                     root[axis] = Math.min(root[axis], nodes[axis * width + c]);
                     root[3 + axis] = Math.max(root[3 + axis], nodes[(3 + axis) * width + c]);
@@ -221,6 +221,15 @@ public final class WideBvh {
         return 8 * width;
     }
 
+    /**
+     * Where child {@code c} of node {@code node} is stored in the nodes of a {@code width}-wide
+     * tree: after the node's {@code 6w} box floats. (The walks inline this as {@code 64·node + 48 + c}
+     * and {@code 32·node + 24 + c}.)
+     */
+    static int childAt(int width, int node, int c) {
+        return stride(width) * node + 6 * width + c;
+    }
+
     /** Where node {@code node} starts in {@link #nodes}: {@code 8w·node}; its boxes' faces are {@code w} floats apart. */
     public int base(int node) {
         return stride(width) * node;
@@ -228,7 +237,7 @@ public final class WideBvh {
 
     /** Child {@code c} of node {@code node}: an inner node's index, a leaf's code, or {@link #EMPTY}. */
     public int child(int node, int c) {
-        return Float.floatToRawIntBits(nodes[base(node) + 6 * width + c]);
+        return Float.floatToRawIntBits(nodes[childAt(width, node, c)]);
     }
 
     /**
@@ -339,7 +348,7 @@ public final class WideBvh {
             for (int node = 0; node < count; node++) {
                 System.arraycopy(boxes, 6 * w * node, nodes, stride * node, 6 * w);
                 for (int c = 0; c < w; c++) {
-                    int code = children[w * node + c], at = stride * node + 6 * w + c;
+                    int code = children[w * node + c], at = childAt(w, node, c);
                     nodes[at] = Float.intBitsToFloat(code);
                     if (Float.floatToRawIntBits(nodes[at]) != code) {
                         throw new IllegalStateException("this JVM changes the bits of the float NaN " + Integer.toHexString(code)
