@@ -198,6 +198,9 @@ class MeshBvhTest {
         double previousArea = Double.POSITIVE_INFINITY;
         for (int c = 0; c < w; c++) {
             int child = wide.child(node, c);
+            // The walks inline where a child is stored (VectorWalk: 64·node + 48 + c, 32·node + 24 + c).
+            assertEquals(Float.floatToRawIntBits(wide.nodes[8 * w * node + 6 * w + c]), child,
+                    "a child is stored in its node, after the boxes, where the walks read it");
             assertEquals(0, Float.floatToRawIntBits(wide.nodes[wide.base(node) + 7 * w + c]), "the node's padding is zeros");
             if (child != WideBvh.EMPTY) {
                 double dx = (double) wide.box(node, 3, c) - wide.box(node, 0, c);
