@@ -11,6 +11,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
+import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicLong;
 import rayo.geometry.CollisionData;
 import rayo.geometry.Ray;
@@ -34,7 +35,9 @@ import rayo.scene.Scene;
  *
  * For each ray file it times {@code intersect} (the full {@link CollisionData}),
  * {@code hitDistance} and {@code intersects} (any hit), on one thread and on
- * {@code --threads} threads (each thread takes every k-th block of 256 rays), then the speed-up
+ * {@code --threads} threads (each takes the next 1024 rays from a shared counter until none are
+ * left, as {@code embree_ref} splits the work; until stop 26 thread {@code k} took every k-th
+ * block of 256, which left a pass waiting on whichever core the host ran slower), then the speed-up
  * again from {@code --pairs} back-to-back pairs of passes ({@code paired}: the median and range
  * of the pairs' ratios, which a shared machine's drift disturbs less), and writes
  * {@code NAME.rayo.result} (closest hit: t, object, triangle) beside the rays or in the result
@@ -46,7 +49,8 @@ import rayo.scene.Scene;
  */
 public final class RayBench {
 
-    private static final int BLOCK = 256;
+    /** The rays a thread takes at a time from the shared counter: {@code embree_ref}'s {@code kChunk}. */
+    private static final int CHUNK = 1024;
 
     private RayBench() {
     }
@@ -196,7 +200,7 @@ public final class RayBench {
             long cpuStart = bean.getCurrentThreadCpuTime();
             AtomicLong sink = new AtomicLong();
             if (threads == 1) {
-                sink.addAndGet(cast(scene, rays, query, 0, 1, t));
+                sink.addAndGet(cast(scene, rays, query, 0, rays.length));
             } else {
                 castOnThreads(scene, rays, query, threads, t, sink);
             }
@@ -231,7 +235,7 @@ public final class RayBench {
         double[] ratio = new double[pairs];
         for (int p = 0; p < pairs; p++) {
             long start = System.nanoTime();
-            long sum = cast(scene, rays, query, 0, 1, t);
+            long sum = cast(scene, rays, query, 0, rays.length);
             long one = System.nanoTime() - start;
             AtomicLong sink = new AtomicLong(sum);
             start = System.nanoTime();
@@ -246,13 +250,23 @@ public final class RayBench {
         return new double[] {ratio[pairs / 2], ratio[0], ratio[pairs - 1]};
     }
 
-    /** Casts all the rays on {@code threads} new threads, thread {@code k} taking blocks {@code k, k + threads, ...}; adds their checksums to {@code sink}. */
+    /**
+     * Casts all the rays on {@code threads} new threads, each taking the next {@value #CHUNK}
+     * rays from a shared counter until none are left (so a thread on a core the host runs slower
+     * takes fewer); adds their checksums to {@code sink}.
+     */
     private static void castOnThreads(Scene scene, Ray[] rays, Query query, int threads, double[] t, AtomicLong sink)
             throws InterruptedException {
         Thread[] workers = new Thread[threads];
+        AtomicInteger next = new AtomicInteger();
         for (int k = 0; k < threads; k++) {
-            int first = k;
-            workers[k] = new Thread(() -> sink.addAndGet(cast(scene, rays, query, first, threads, t)));
+            workers[k] = new Thread(() -> {
+                long sum = 0;
+                for (int start; (start = next.getAndAdd(CHUNK)) < rays.length; ) {
+                    sum += cast(scene, rays, query, start, Math.min(rays.length, start + CHUNK));
+                }
+                sink.addAndGet(sum);
+            });
             workers[k].start();
         }
         for (Thread worker : workers) {
@@ -260,20 +274,17 @@ public final class RayBench {
         }
     }
 
-    /** Casts blocks {@code first, first + step, ...} of 256 rays; returns a checksum so nothing is dead code. */
-    private static long cast(Scene scene, Ray[] rays, Query query, int first, int step, double[] t) {
+    /** Casts rays {@code start .. end − 1}; returns a checksum so nothing is dead code. */
+    private static long cast(Scene scene, Ray[] rays, Query query, int start, int end) {
         long sum = 0;
-        for (int block = first * BLOCK; block < rays.length; block += step * BLOCK) {
-            int end = Math.min(rays.length, block + BLOCK);
-            for (int i = block; i < end; i++) {
-                switch (query) {
-                    case INTERSECT -> {
-                        CollisionData hit = scene.intersect(rays[i]);
-                        sum += hit.isHit() ? hit.getTriangleIndex() : -1;
-                    }
-                    case HIT_DISTANCE -> sum += Double.doubleToRawLongBits(scene.hitDistance(rays[i]));
-                    case INTERSECTS -> sum += scene.intersects(rays[i]) ? 1 : 0;
+        for (int i = start; i < end; i++) {
+            switch (query) {
+                case INTERSECT -> {
+                    CollisionData hit = scene.intersect(rays[i]);
+                    sum += hit.isHit() ? hit.getTriangleIndex() : -1;
                 }
+                case HIT_DISTANCE -> sum += Double.doubleToRawLongBits(scene.hitDistance(rays[i]));
+                case INTERSECTS -> sum += scene.intersects(rays[i]) ? 1 : 0;
             }
         }
         return sum;
