@@ -9,11 +9,12 @@ import rayo.geometry.Ray;
 import rayo.scene.Scene;
 
 /**
- * Diagnostic (stop 26; run as `java --add-modules jdk.incubator.vector -cp target/benchmarks.jar
- * rayo.bench.SplitScaling SCENE.obj RAYS.rays ROUNDS [any]`): one thread against two, each round three passes back to back: one
- * thread; two kept threads taking every other block of 256 rays (RayBench's split until stop 26);
+ * Diagnostic (stop 26): one thread against two, each round three passes back to back: one thread; two kept threads taking every other block of 256 rays (RayBench's split until stop 26);
  * two kept threads taking chunks of 1024 from a shared counter (embree_ref's split). Prints each
  * worker's CPU time, so a slower core shows.
+ * <pre>
+ * java --add-modules jdk.incubator.vector -cp target/benchmarks.jar rayo.bench.SplitScaling SCENE.obj RAYS.rays ROUNDS [any]
+ * </pre>
  */
 public final class SplitScaling {
     static volatile long sink;
