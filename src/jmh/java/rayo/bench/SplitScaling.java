@@ -9,8 +9,9 @@ import rayo.geometry.Ray;
 import rayo.scene.Scene;
 
 /**
- * Diagnostic (stop 26): one thread against two, each round three passes back to back: one thread; two kept threads taking every other block of 256 rays (RayBench's split until stop 26);
- * two kept threads taking chunks of 1024 from a shared counter (embree_ref's split). Prints each
+ * Diagnostic (stop 26): one thread against two, each round three passes back to back: one
+ * thread; two kept threads taking every other block of 256 rays (RayBench's split until stop
+ * 26); two kept threads taking chunks of 1024 from a shared counter (embree_ref's split). Prints each
  * worker's CPU time, so a slower core shows.
  * <pre>
  * java --add-modules jdk.incubator.vector -cp target/benchmarks.jar rayo.bench.SplitScaling SCENE.obj RAYS.rays ROUNDS [any]
