@@ -121,17 +121,17 @@ public final class RayBench {
                 if (only != null && !only.equals(query.label)) {
                     continue;
                 }
-                double one = rate(scene, rays, query, 1, warmup, reps, t, object, triangle);
+                double one = rate(scene, rays, query, 1, warmup, reps);
                 double cpu = lastCpuRate;
-                double two = rate(scene, rays, query, threads, Math.max(1, warmup / 2), reps, t, object, triangle);
-                double[] paired = pairedScaling(scene, rays, query, threads, pairs, t);
+                double two = rate(scene, rays, query, threads, Math.max(1, warmup / 2), reps);
+                double[] paired = pairedScaling(scene, rays, query, threads, pairs);
                 System.out.printf(Locale.ROOT, "  %-12s 1T %6.2f Mrays/s (CPU time %6.2f) | %dT %6.2f Mrays/s (%.2fx)"
                         + " | paired %.2fx (%.2f .. %.2f)%n", query.label, one / 1e6, cpu / 1e6, threads, two / 1e6,
                         two / one, paired[0], paired[1], paired[2]);
             }
             if (embree != null) {
                 EmbreePairs.run(embree, Path.of(files.get(0)), path, embreePairs,
-                        query -> rate(scene, rays, query, 1, 1, 1, t, object, triangle));
+                        query -> rate(scene, rays, query, 1, 1, 1));
             }
             if (only != null) {
                 continue;
@@ -190,8 +190,8 @@ public final class RayBench {
      * Rays per second, the median of {@code reps} timed passes after {@code warmup} untimed ones;
      * for one thread also by CPU time ({@link #lastCpuRate}).
      */
-    private static double rate(Scene scene, Ray[] rays, Query query, int threads, int warmup, int reps, double[] t,
-            int[] object, int[] triangle) throws InterruptedException {
+    private static double rate(Scene scene, Ray[] rays, Query query, int threads, int warmup, int reps)
+            throws InterruptedException {
         double[] seconds = new double[reps];
         double[] cpuSeconds = new double[reps];
         java.lang.management.ThreadMXBean bean = java.lang.management.ManagementFactory.getThreadMXBean();
@@ -202,7 +202,7 @@ public final class RayBench {
             if (threads == 1) {
                 sink.addAndGet(cast(scene, rays, query, 0, rays.length));
             } else {
-                castOnThreads(scene, rays, query, threads, t, sink);
+                castOnThreads(scene, rays, query, threads, sink);
             }
             long elapsed = System.nanoTime() - start;
             long cpuElapsed = bean.getCurrentThreadCpuTime() - cpuStart;
@@ -230,7 +230,7 @@ public final class RayBench {
      * moved from 1.2× to 2.5× between runs (stop 14); a pair's two passes see nearly the same
      * machine.
      */
-    private static double[] pairedScaling(Scene scene, Ray[] rays, Query query, int threads, int pairs, double[] t)
+    private static double[] pairedScaling(Scene scene, Ray[] rays, Query query, int threads, int pairs)
             throws InterruptedException {
         double[] ratio = new double[pairs];
         for (int p = 0; p < pairs; p++) {
@@ -239,7 +239,7 @@ public final class RayBench {
             long one = System.nanoTime() - start;
             AtomicLong sink = new AtomicLong(sum);
             start = System.nanoTime();
-            castOnThreads(scene, rays, query, threads, t, sink);
+            castOnThreads(scene, rays, query, threads, sink);
             long many = System.nanoTime() - start;
             if (sink.get() == Long.MIN_VALUE) {
                 System.out.print("");
@@ -255,7 +255,7 @@ public final class RayBench {
      * rays from a shared counter until none are left (so a thread on a core the host runs slower
      * takes fewer); adds their checksums to {@code sink}.
      */
-    private static void castOnThreads(Scene scene, Ray[] rays, Query query, int threads, double[] t, AtomicLong sink)
+    private static void castOnThreads(Scene scene, Ray[] rays, Query query, int threads, AtomicLong sink)
             throws InterruptedException {
         Thread[] workers = new Thread[threads];
         AtomicInteger next = new AtomicInteger();
@@ -275,7 +275,7 @@ public final class RayBench {
     }
 
     /** Casts rays {@code start .. end − 1}; returns a checksum so nothing is dead code. */
-    private static long cast(Scene scene, Ray[] rays, Query query, int start, int end) {
+    static long cast(Scene scene, Ray[] rays, Query query, int start, int end) {
         long sum = 0;
         for (int i = start; i < end; i++) {
             switch (query) {

@@ -26,10 +26,10 @@ public final class SplitScaling {
         Scene scene = Scene.load(Path.of(a[0]));
         Ray[] rays = RayBench.readRays(Path.of(a[1]));
         int rounds = Integer.parseInt(a[2]);
-        boolean any = a.length > 3 && a[3].equals("any");
+        RayBench.Query query = a.length > 3 && a[3].equals("any") ? RayBench.Query.INTERSECTS : RayBench.Query.HIT_DISTANCE;
         ThreadMXBean bean = ManagementFactory.getThreadMXBean();
         for (int w = 0; w < 5; w++) {
-            sink += cast(scene, rays, 0, 1, any);
+            sink += RayBench.cast(scene, rays, query, 0, rays.length);
         }
         CyclicBarrier go = new CyclicBarrier(3), done = new CyclicBarrier(3);
         long[] cpu = new long[2];
@@ -40,7 +40,7 @@ public final class SplitScaling {
                     while (true) {
                         go.await();
                         long c0 = bean.getCurrentThreadCpuTime();
-                        sink += dynamic ? chunks(scene, rays, any) : cast(scene, rays, first, 2, any);
+                        sink += dynamic ? chunks(scene, rays, query) : blocks(scene, rays, query, first, 2);
                         cpu[first] = bean.getCurrentThreadCpuTime() - c0;
                         done.await();
                     }
@@ -53,7 +53,7 @@ public final class SplitScaling {
         }
         for (int r = 0; r < rounds; r++) {
             long t0 = System.nanoTime();
-            sink += cast(scene, rays, 0, 1, any);
+            sink += RayBench.cast(scene, rays, query, 0, rays.length);
             long one = System.nanoTime() - t0;
             StringBuilder line = new StringBuilder(String.format("1T %6.1f ms", one / 1e6));
             for (boolean d : new boolean[] {false, true}) {
@@ -70,26 +70,19 @@ public final class SplitScaling {
         }
     }
 
-    static long chunks(Scene s, Ray[] rays, boolean any) {
+    static long chunks(Scene s, Ray[] rays, RayBench.Query query) {
         long sum = 0;
         for (int b; (b = NEXT.getAndAdd(1024)) < rays.length; ) {
-            sum += range(s, rays, b, Math.min(rays.length, b + 1024), any);
+            sum += RayBench.cast(s, rays, query, b, Math.min(rays.length, b + 1024));
         }
         return sum;
     }
 
-    static long cast(Scene s, Ray[] rays, int first, int step, boolean any) {
+    /** Blocks {@code first, first + step, …} of 256 rays: RayBench's split until stop 26. */
+    static long blocks(Scene s, Ray[] rays, RayBench.Query query, int first, int step) {
         long sum = 0;
         for (int b = first * 256; b < rays.length; b += step * 256) {
-            sum += range(s, rays, b, Math.min(rays.length, b + 256), any);
-        }
-        return sum;
-    }
-
-    static long range(Scene s, Ray[] rays, int b, int end, boolean any) {
-        long sum = 0;
-        for (int i = b; i < end; i++) {
-            sum += any ? (s.intersects(rays[i]) ? 1 : 0) : Double.doubleToRawLongBits(s.hitDistance(rays[i]));
+            sum += RayBench.cast(s, rays, query, b, Math.min(rays.length, b + 256));
         }
         return sum;
     }
