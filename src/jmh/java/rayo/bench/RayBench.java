@@ -255,7 +255,7 @@ public final class RayBench {
      * rays from a shared counter until none are left (so a thread on a core the host runs slower
      * takes fewer); adds their checksums to {@code sink}.
      */
-    private static void castOnThreads(Scene scene, Ray[] rays, Query query, int threads, AtomicLong sink)
+    static void castOnThreads(Scene scene, Ray[] rays, Query query, int threads, AtomicLong sink)
             throws InterruptedException {
         Thread[] workers = new Thread[threads];
         AtomicInteger next = new AtomicInteger();
