@@ -44,8 +44,7 @@ public final class HostScaling {
         }
         Scene scene = Scene.load(Path.of(args[0]));
         Ray[] rays = RayBench.readRays(Path.of(args[1]));
-        RayBench.Query query = Arrays.stream(RayBench.Query.values()).filter(q -> q.label.equals(args[2])).findFirst()
-                .orElseThrow(() -> new IllegalArgumentException("unknown query " + args[2]));
+        RayBench.Query query = RayBench.Query.named(args[2]);
         int threads = Integer.parseInt(args[3]);
         long start = Long.parseLong(args[4]);
         int passes = Integer.parseInt(args[5]);

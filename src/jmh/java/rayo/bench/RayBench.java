@@ -50,7 +50,7 @@ import rayo.scene.Scene;
 public final class RayBench {
 
     /** The rays a thread takes at a time from the shared counter: {@code embree_ref}'s {@code kChunk}. */
-    private static final int CHUNK = 1024;
+    static final int CHUNK = 1024;
 
     private RayBench() {
     }
@@ -83,9 +83,8 @@ public final class RayBench {
                     + " [--query Q] [--cost] [--copy-corners] [--embree PATH [--embree-pairs N]] SCENE.obj RAYS...");
             System.exit(2);
         }
-        String wanted = only;
-        if (wanted != null && Arrays.stream(Query.values()).noneMatch(q -> q.label.equals(wanted))) {
-            throw new IllegalArgumentException("--query must be intersect, hitDistance or intersects, not " + wanted);
+        if (only != null) {
+            Query.named(only); // refuses an unknown name before the scene is loaded
         }
         if (embree != null && !Files.isExecutable(embree)) {
             throw new IllegalArgumentException("--embree " + embree + ": not an executable file (build it with"
@@ -181,6 +180,16 @@ public final class RayBench {
         Query(String label) {
             this.label = label;
         }
+
+        /** The query of this label, as the command lines name it. */
+        static Query named(String label) {
+            for (Query query : values()) {
+                if (query.label.equals(label)) {
+                    return query;
+                }
+            }
+            throw new IllegalArgumentException("the query must be intersect, hitDistance or intersects, not " + label);
+        }
     }
 
     /** The rate of the last one-thread {@link #rate} by this thread's CPU time, which other processes' load disturbs less. */
@@ -260,18 +269,21 @@ public final class RayBench {
         Thread[] workers = new Thread[threads];
         AtomicInteger next = new AtomicInteger();
         for (int k = 0; k < threads; k++) {
-            workers[k] = new Thread(() -> {
-                long sum = 0;
-                for (int start; (start = next.getAndAdd(CHUNK)) < rays.length; ) {
-                    sum += cast(scene, rays, query, start, Math.min(rays.length, start + CHUNK));
-                }
-                sink.addAndGet(sum);
-            });
+            workers[k] = new Thread(() -> sink.addAndGet(castChunks(scene, rays, query, next)));
             workers[k].start();
         }
         for (Thread worker : workers) {
             worker.join();
         }
+    }
+
+    /** Casts the next {@value #CHUNK} rays from {@code next} until none are left (one worker's share); returns a checksum. */
+    static long castChunks(Scene scene, Ray[] rays, Query query, AtomicInteger next) {
+        long sum = 0;
+        for (int start; (start = next.getAndAdd(CHUNK)) < rays.length; ) {
+            sum += cast(scene, rays, query, start, Math.min(rays.length, start + CHUNK));
+        }
+        return sum;
     }
 
     /** Casts rays {@code start .. end − 1}; returns a checksum so nothing is dead code. */

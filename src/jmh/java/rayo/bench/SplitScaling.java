@@ -40,7 +40,7 @@ public final class SplitScaling {
                     while (true) {
                         go.await();
                         long c0 = bean.getCurrentThreadCpuTime();
-                        sink += dynamic ? chunks(scene, rays, query) : blocks(scene, rays, query, first, 2);
+                        sink += dynamic ? RayBench.castChunks(scene, rays, query, NEXT) : blocks(scene, rays, query, first, 2);
                         cpu[first] = bean.getCurrentThreadCpuTime() - c0;
                         done.await();
                     }
@@ -68,14 +68,6 @@ public final class SplitScaling {
             }
             System.out.println(line);
         }
-    }
-
-    static long chunks(Scene s, Ray[] rays, RayBench.Query query) {
-        long sum = 0;
-        for (int b; (b = NEXT.getAndAdd(1024)) < rays.length; ) {
-            sum += RayBench.cast(s, rays, query, b, Math.min(rays.length, b + 1024));
-        }
-        return sum;
     }
 
     /** Blocks {@code first, first + step, …} of 256 rays: RayBench's split until stop 26. */
