@@ -9,6 +9,7 @@ import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.Arrays;
 import rayo.geometry.accel.WideBvh;
 import rayo.scene.Scene;
 
@@ -52,15 +53,18 @@ public final class TreeExport {
         Object meshes = field(aggregate, "meshes");
         Object meshesCopied = field(field(copied, "aggregate"), "meshes");
         WideBvh wide = (WideBvh) field(meshes, "wide");
-        if (wide == null || field(meshesCopied, "wide") != wide) {
+        WideBvh wideCopied = (WideBvh) field(meshesCopied, "wide");
+        if (wide == null || wideCopied == null || !Arrays.equals(wide.entryOrder(), wideCopied.entryOrder())) {
             throw new IllegalStateException("the scene has no wide tree shared by both layouts (run with"
                     + " --add-modules jdk.incubator.vector)");
         }
-        int[] order = (int[]) field(meshes, "order");
-        long[] vertices = (long[]) field(meshes, "vertices");
-        if (vertices == null) {
+        if (!(boolean) field(meshes, "packed")) {
             throw new IllegalArgumentException(args[0] + ": a mesh has more than 2^21 vertices, so its leaves hold no packed indices");
         }
+        // The twin reads the fixed layout: the leaf entries in an order of their own (the tree's
+        // entryOrder), each leaf a code into it, and the packed indices beside.
+        int[] order = wide.entryOrder();
+        long[] vertices = new long[order.length];
         double[] corners = (double[]) field(meshesCopied, "corners");
         double[][] positions = (double[][]) field(meshes, "positions");
         int shift = (int) field(meshes, "shift");
@@ -74,10 +78,20 @@ public final class TreeExport {
             int w = wide.width, n = wide.nodeCount();
             float[] boxes = new float[6 * w * n];
             int[] children = new int[w * n];
+            int k = 0;
             for (int node = 0; node < n; node++) {
                 System.arraycopy(wide.nodes, wide.base(node), boxes, 6 * w * node, 6 * w);
                 for (int c = 0; c < w; c++) {
-                    children[w * node + c] = wide.child(node, c);
+                    int child = wide.child(node, c);
+                    if (child < 0 && child != WideBvh.EMPTY) {
+                        int count = WideBvh.leafCount(child);
+                        for (int i = 0; i < count; i++) {
+                            vertices[k + i] = wide.leafPayload(child, i);
+                        }
+                        child = WideBvh.leafCode(k, count);
+                        k += count;
+                    }
+                    children[w * node + c] = child;
                 }
             }
             ByteBuffer b = little(4 * boxes.length);

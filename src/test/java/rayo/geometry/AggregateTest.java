@@ -104,6 +104,33 @@ class AggregateTest {
         assertEquals(Double.POSITIVE_INFINITY, tree.walk(0.3, 0.4, 5, 0, 0, 1, 1 / 0.0, 1 / 0.0, 1, Double.POSITIVE_INFINITY, true, null, stacks));
     }
 
+    /**
+     * Whether two hierarchies walk the same tree: the binary tree itself, or a wide tree with the
+     * same boxes, children and entries (a copy of the corners changes only the entries' payloads).
+     */
+    private static boolean sameTree(Object x, Object y) {
+        if (x instanceof rayo.geometry.accel.WideBvh a && y instanceof rayo.geometry.accel.WideBvh b) {
+            if (a.nodeCount() != b.nodeCount() || a.width != b.width
+                    || !java.util.Arrays.equals(a.entryOrder(), b.entryOrder())) {
+                return false;
+            }
+            for (int node = 0; node < a.nodeCount(); node++) {
+                for (int c = 0; c < a.width; c++) {
+                    for (int face = 0; face < 6; face++) {
+                        if (Float.compare(a.box(node, face, c), b.box(node, face, c)) != 0) {
+                            return false;
+                        }
+                    }
+                    if (a.child(node, c) != b.child(node, c)) {
+                        return false;
+                    }
+                }
+            }
+            return true;
+        }
+        return x == y;
+    }
+
     @Test
     void theCornersGoInAndOutOfTheLeavesWithoutASecondBuild() {
         Mesh a = TestMeshes.sphere(6, 12, 1);
@@ -112,10 +139,10 @@ class AggregateTest {
                 new int[][] {a.triangleArray(), b.triangleArray()}, new long[][] {a.degenerateFlags(), b.degenerateFlags()});
         TriangleBvh withCopy = tree.withCornersCopied(true);
         assertTrue(withCopy.copiesCorners());
-        assertTrue(withCopy.nodes() == tree.nodes(), "the same tree, not built again");
+        assertTrue(sameTree(withCopy.nodes(), tree.nodes()), "the same tree, not built again");
         assertTrue(tree.withCornersCopied(false) == tree, "already so: itself");
         assertFalse(withCopy.withCornersCopied(false).copiesCorners());
-        assertTrue(withCopy.withCornersCopied(false).nodes() == tree.nodes());
+        assertTrue(sameTree(withCopy.withCornersCopied(false).nodes(), tree.nodes()));
 
         Aggregate compact = new Aggregate(List.of(a, b, new Sphere(0.5, Transform.translation(new Vector3(1.5, 0, 0)))));
         Aggregate derived = compact.withCornersCopiedIntoLeaves(true);

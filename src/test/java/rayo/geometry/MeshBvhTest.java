@@ -1,7 +1,9 @@
 package rayo.geometry;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assertions.fail;
 
@@ -89,9 +91,13 @@ class MeshBvhTest {
     void theWideTreesKeepTheirInvariants(String name, Mesh mesh) {
         BinaryBvh binary = mesh.buildTree();
         for (int width : new int[] {4, 8}) {
-            WideBvh wide = WideBvh.collapse(binary, width);
+            WideBvh fixed = WideBvh.collapse(binary, width);
+            assertTrue(fixed.order == binary.order, "the wide tree shares the binary tree's leaf order");
+            long[] payload = new long[fixed.order.length];
+            java.util.Arrays.setAll(payload, k -> 0x9E3779B97F4A7C15L * (fixed.order[k] + 1));
+            for (WideBvh wide : new WideBvh[] {fixed, fixed.withEntriesInline(payload)}) {
             assertEquals(width, wide.width);
-            assertTrue(wide.order == binary.order, "the wide tree shares the binary tree's leaf order");
+            assertEquals(fixed.nodeCount(), wide.nodeCount(), "the same nodes with the entries inline");
             int[] seen = new int[mesh.getTriangleCount()];
             int[] nodesSeen = new int[wide.nodeCount()];
             int depth = checkWideNode(mesh, wide, 0, seen, nodesSeen);
@@ -110,6 +116,81 @@ class MeshBvhTest {
                 assertEquals(near, wide.far(wide.far(near)), "far of far is near");
                 assertEquals(3 * width, Math.abs(wide.far(near) - near), "near and far of one axis are 3w apart");
             }
+            }
+        }
+    }
+
+    /**
+     * With the entries inline, each node is its {@code 7w} floats and then its leaf children's
+     * entries (id, payload), padded to 16 floats, the nodes in the fixed layout's order; the walks
+     * read an inner child as its start ÷ 16 and the entries where its leaf code says.
+     */
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("meshes")
+    void theEntriesInlineFollowTheirNode(String name, Mesh mesh) {
+        BinaryBvh binary = mesh.buildTree();
+        for (int width : new int[] {4, 8}) {
+            WideBvh fixed = WideBvh.collapse(binary, width);
+            long[] payload = new long[fixed.order.length];
+            java.util.Arrays.setAll(payload, k -> ~(long) k << 20 | k);
+            WideBvh inline = fixed.withEntriesInline(payload);
+            assertTrue(inline.entriesInline && inline.order == null && !fixed.entriesInline);
+            int end = 0;
+            for (int node = 0; node < inline.nodeCount(); node++) {
+                int base = inline.base(node);
+                assertEquals(end, base, "node " + node + " starts where the one before it ends");
+                assertEquals(0, base % WideBvh.NODE_ALIGN, "node " + node + " starts at a multiple of 16 floats");
+                int at = base + 7 * width;
+                for (int c = 0; c < width; c++) {
+                    for (int face = 0; face < 6; face++) {
+                        assertEquals(fixed.box(node, face, c), inline.box(node, face, c), "the same boxes");
+                    }
+                    int raw = Float.floatToRawIntBits(inline.nodes[base + 6 * width + c]), child = fixed.child(node, c);
+                    if (child >= 0 || child == WideBvh.EMPTY) {
+                        assertEquals(child, inline.child(node, c), "the same inner child, or an empty slot");
+                    } else {
+                        assertEquals(raw, inline.child(node, c), "a leaf's code as stored");
+                    }
+                    if (child >= 0) {
+                        assertEquals(inline.base(child), WideBvh.NODE_ALIGN * raw, "an inner child is stored as its start ÷ 16");
+                    } else if (child != WideBvh.EMPTY) {
+                        int count = WideBvh.leafCount(child), first = WideBvh.leafFirst(child);
+                        assertEquals(count, WideBvh.leafCount(raw));
+                        assertEquals(at, WideBvh.leafFirst(raw), "node " + node + "'s leaves follow it, in slot order");
+                        for (int i = 0; i < count; i++) {
+                            assertEquals(fixed.order[first + i], inline.leafEntry(raw, i));
+                            assertEquals(payload[first + i], inline.leafPayload(raw, i));
+                        }
+                        at += WideBvh.ENTRY_FLOATS * count;
+                    } else {
+                        assertEquals(WideBvh.EMPTY, raw);
+                    }
+                }
+                end = (at + WideBvh.NODE_ALIGN - 1) / WideBvh.NODE_ALIGN * WideBvh.NODE_ALIGN;
+                for (int pad = at; pad < end; pad++) {
+                    assertEquals(0, Float.floatToRawIntBits(inline.nodes[pad]), "the padding is zeros");
+                }
+            }
+            assertEquals(end, inline.nodes.length, "nothing after the last node");
+            long[] other = new long[payload.length];
+            java.util.Arrays.setAll(other, k -> 3L * k - 7);
+            WideBvh again = inline.withPayloads(other);
+            int[] ids = inline.entryOrder();
+            assertArrayEquals(ids, again.entryOrder(), "new payloads, the same entries");
+            int k = 0;
+            for (int node = 0; node < again.nodeCount(); node++) {
+                for (int c = 0; c < width; c++) {
+                    int child = again.child(node, c);
+                    for (int i = 0; child < 0 && child != WideBvh.EMPTY && i < WideBvh.leafCount(child); i++, k++) {
+                        assertEquals(other[k], again.leafPayload(child, i), "payload k goes to entry k of entryOrder");
+                    }
+                }
+            }
+            assertEquals(ids.length, k);
+            assertThrows(IllegalArgumentException.class, () -> inline.withEntriesInline(payload), "already inline");
+            assertThrows(IllegalArgumentException.class, () -> fixed.withEntriesInline(new long[payload.length + 1]));
+            assertThrows(IllegalArgumentException.class, () -> inline.withPayloads(new long[payload.length - 1]));
+            assertThrows(IllegalStateException.class, () -> fixed.leafPayload(WideBvh.leafCode(0, 1), 0));
         }
     }
 
@@ -198,10 +279,11 @@ class MeshBvhTest {
         double previousArea = Double.POSITIVE_INFINITY;
         for (int c = 0; c < w; c++) {
             int child = wide.child(node, c);
-            // The walks inline where a child is stored (VectorWalk: 64·node + 48 + c, 32·node + 24 + c).
-            assertEquals(Float.floatToRawIntBits(wide.nodes[8 * w * node + 6 * w + c]), child,
-                    "a child is stored in its node, after the boxes, where the walks read it");
-            assertEquals(0, Float.floatToRawIntBits(wide.nodes[wide.base(node) + 7 * w + c]), "the node's padding is zeros");
+            if (!wide.entriesInline) {
+                assertEquals(Float.floatToRawIntBits(wide.nodes[8 * w * node + 6 * w + c]), child,
+                        "a child is stored in its node, after the boxes");
+                assertEquals(0, Float.floatToRawIntBits(wide.nodes[wide.base(node) + 7 * w + c]), "the node's padding is zeros");
+            }
             if (child != WideBvh.EMPTY) {
                 double dx = (double) wide.box(node, 3, c) - wide.box(node, 0, c);
                 double dy = (double) wide.box(node, 4, c) - wide.box(node, 1, c);
@@ -231,8 +313,8 @@ class MeshBvhTest {
             }
             int count = WideBvh.leafCount(child);
             assertTrue(count >= 1 && count <= BvhBuilder.MAX_LEAF, "leaf size " + count);
-            for (int k = WideBvh.leafFirst(child); k < WideBvh.leafFirst(child) + count; k++) {
-                int tri = wide.order[k];
+            for (int i = 0; i < count; i++) {
+                int tri = wide.leafEntry(child, i);
                 seen[tri]++;
                 for (int corner = 0; corner < 3; corner++) {
                     Vector3 v = mesh.getVertex(mesh.getTriangleVertex(tri, corner));

@@ -15,23 +15,26 @@ import java.util.Arrays;
  * tested with the watertight kernel ({@link Watertight}), the ray's sheared frame set up once
  * per walk. Both walks give the same {@code t} for every ray.
  *
- * <p><b>Leaf entries</b>: a leaf's primitives are {@code order[first .. first+count−1]}, each
- * {@code part << shift | triangle} in one int, so one part or many cost the same 4 bytes a
+ * <p><b>Leaf entries</b>: a leaf's primitives are {@code order[first .. first+count−1]} (in the
+ * wide tree, its entries after its node), each {@code part << shift | triangle} in one int, so one part or many cost the same 4 bytes a
  * triangle and one lookup: {@code shift = 31 − ⌈log₂ parts⌉}, and every part has at most
  * {@code 2^shift} triangles ({@link #fits}).
  *
- * <p><b>Leaf vertices</b>: the wide walk reads a leaf's triangles from {@code vertices[k]}, the
- * three vertex indices of leaf entry {@code k} packed in one long ({@value #VERTEX_BITS} bits
- * each: {@code a | b << 21 | c << 42}), so the corners are one sequential load away instead
- * of behind the part's index array: 8 more bytes a triangle, which the wide tree's smaller
- * nodes leave room for within 64 (the binary tree's do not, so the scalar walk reads the index
- * arrays). Without the copy too: a tree with a part of more than {@code 2^21} vertices.
+ * <p><b>Leaf vertices</b>: the wide walk reads a leaf's triangles from the leaf's entries, which
+ * the wide tree holds right after the node that names the leaf ({@link WideBvh#withEntriesInline}):
+ * each entry's id and, as its payload, the three vertex indices of its triangle packed in one
+ * long ({@value #VERTEX_BITS} bits each: {@code a | b << 21 | c << 42}), so the corners are one
+ * load away from the node instead of behind the part's index array: 8 more bytes a triangle,
+ * which the wide tree's smaller nodes leave room for within 64 (the binary tree's do not, so
+ * the scalar walk reads the index arrays). Without the packed indices too: a tree with a part
+ * of more than {@code 2^21} vertices.
  *
  * <p><b>Corners in the leaves</b> (optional, {@link #build(double[][], int[][], long[][], boolean)}):
  * both walks read a leaf's triangles from {@code corners[9k .. 9k+8]}, the three corners of leaf
  * entry {@code k} copied in leaf order ({@code x, y, z} of {@code a}, then {@code b}, then
- * {@code c}), so a leaf's triangles lie side by side and one load from the entry, with no index
- * to follow: 72 bytes a triangle instead of the packed indices' 8 (the lecture scene's memory
+ * {@code c}; in the wide tree {@code k} is the entry's payload, its place in
+ * {@link WideBvh#entryOrder()}), so a leaf's triangles lie side by side and one load from the
+ * entry, with no index to follow: 72 bytes a triangle instead of the packed indices' 8 (the lecture scene's memory
  * goes from 60.1 to 124.1 bytes a triangle), for 1.04–1.10× on camera rays, 1.09× on incoherent
  * ones and 1.10–1.11× on shadow segments with the 4-wide walk (1.06, 1.13 and 1.09× with the
  * scalar one), in one JVM (docs/benchmarks.md, stop 19). The same corners and the same kernel,
@@ -52,12 +55,17 @@ public final class TriangleBvh {
     private final int mask;
     /** The scalar walk's tree, or null (the wide one is used, or nothing can be hit). */
     private final BinaryBvh binary;
-    /** The vector walk's tree, or null. */
+    /** The vector walk's tree, its leaf entries inline ({@link WideBvh#withEntriesInline}), or null. */
     private final WideBvh wide;
+    /** The binary tree's leaf order (the wide tree holds its entries itself), or null. */
     private final int[] order;
-    /** The leaf entries' vertex indices in leaf order, packed ({@link #pack}), or null. */
-    private final long[] vertices;
-    /** The leaf entries' corners in leaf order, nine doubles each ({@link #copyCorners}), or null. */
+    /** Whether the wide tree's entries carry their vertex indices, packed ({@link #pack}). */
+    private final boolean packed;
+    /**
+     * The leaf entries' corners, nine doubles each ({@link #copyCorners}), or null: in the binary
+     * tree's leaf order, or in the wide tree's {@link WideBvh#entryOrder()}, whose entries name
+     * their place in it.
+     */
     private final double[] corners;
 
     /** The bits of one vertex index in {@link #vertices}. */
@@ -71,10 +79,21 @@ public final class TriangleBvh {
         this.shift = shift;
         this.mask = (int) ((1L << shift) - 1);
         this.binary = binary;
+        this.order = binary != null ? binary.order : null;
+        int[] leafOrder = wide != null ? wide.entryOrder() : order;
+        this.corners = copyCorners && leafOrder != null ? copyCorners(leafOrder, positions, triangles, shift, mask) : null;
+        long[] vertices = wide == null || corners != null ? null : pack(leafOrder, positions, triangles, shift, mask);
+        this.packed = vertices != null;
+        if (wide != null) {
+            // Each entry's payload: its packed vertex indices, or its place in the corners' copy.
+            long[] payload = vertices;
+            if (payload == null) {
+                payload = new long[leafOrder.length];
+                Arrays.setAll(payload, k -> k);
+            }
+            wide = wide.entriesInline ? wide.withPayloads(payload) : wide.withEntriesInline(payload);
+        }
         this.wide = wide;
-        this.order = wide != null ? wide.order : binary != null ? binary.order : null;
-        this.corners = copyCorners && order != null ? copyCorners(order, positions, triangles, shift, mask) : null;
-        this.vertices = wide == null || corners != null ? null : pack(order, positions, triangles, shift, mask);
     }
 
     /**
@@ -132,7 +151,7 @@ public final class TriangleBvh {
      * @throws IllegalArgumentException if {@code copy} and the corners do not fit one array
      */
     public TriangleBvh withCornersCopied(boolean copy) {
-        return copy == copiesCorners() || order == null ? this
+        return copy == copiesCorners() || wide == null && binary == null ? this
                 : new TriangleBvh(positions, triangles, shift, binary, wide, copy);
     }
 
@@ -143,7 +162,7 @@ public final class TriangleBvh {
 
     /** Whether the walks read the triangles' corners from the leaf-order copy of their indices (not the parts' index arrays). */
     public boolean packsVertices() {
-        return vertices != null;
+        return packed;
     }
 
     /** Whether the walks read the triangles' corners from their copy in the leaves ({@link #build(double[][], int[][], long[][], boolean)}). */
@@ -426,7 +445,7 @@ public final class TriangleBvh {
         double okz = Watertight.axis(kz, ox, oy, oz);
         WideBvh bvh = wide;
         if (bvh.width == 4) {
-            return VectorWalk.walk4(this, bvh, order, corners, vertices, positions, triangles, ox, oy, oz, ix, iy, iz,
+            return VectorWalk.walk4(this, bvh, corners, packed, positions, triangles, ox, oy, oz, ix, iy, iz,
                     kx, ky, kz, okx, oky, okz, sx, sy, sz, maxDistance, anyHit, cost, stacks);
         }
         if (bvh.floatBoxes) {
@@ -435,11 +454,11 @@ public final class TriangleBvh {
                 return finish(maxDistance, -1, 0, 0, anyHit, 1, cost, stacks); // (one box tested: the root's)
             }
             if (path != FloatBoxes.DOUBLES) {
-                return VectorWalk.walk8Float(this, bvh, order, corners, vertices, positions, triangles, ix, iy, iz,
+                return VectorWalk.walk8Float(this, bvh, corners, packed, positions, triangles, ix, iy, iz,
                         kx, ky, kz, okx, oky, okz, sx, sy, sz, maxDistance, anyHit, cost, stacks);
             }
         }
-        return VectorWalk.walk8(this, bvh, order, corners, vertices, positions, triangles, ox, oy, oz, ix, iy, iz,
+        return VectorWalk.walk8(this, bvh, corners, packed, positions, triangles, ox, oy, oz, ix, iy, iz,
                 kx, ky, kz, okx, oky, okz, sx, sy, sz, maxDistance, anyHit, cost, stacks);
     }
 

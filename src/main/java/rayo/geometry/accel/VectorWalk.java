@@ -78,7 +78,7 @@ public final class VectorWalk {
      * into the last slot entered (the smallest box, {@link WideBvh}) and pushes the others in
      * slot order, as before.
      */
-    static double walk4(TriangleBvh mesh, WideBvh bvh, int[] order, double[] copy, long[] corners, double[][] pos,
+    static double walk4(TriangleBvh mesh, WideBvh bvh, double[] copy, boolean packed, double[][] pos,
             int[][] tris, double ox, double oy, double oz, double ix, double iy, double iz, int kx, int ky, int kz, double okx,
             double oky, double okz, double sx, double sy, double sz, double maxDistance, boolean anyHit, int[] cost,
             TraversalStack stacks) {
@@ -99,7 +99,7 @@ public final class VectorWalk {
         walk:
         while (true) {
             if (child >= 0) {
-                int node = child, base = 32 * node, first = base + 24; // (WideBvh.childAt: the children follow the boxes)
+                int node = child, base = WideBvh.NODE_ALIGN * node, first = base + 24; // (WideBvh.base: the children follow the boxes)
                 DoubleVector t0 = larger(larger(load4(nodes, base + nx).sub(vox).mul(vix),
                         load4(nodes, base + ny).sub(voy).mul(viy)), load4(nodes, base + nz).sub(voz).mul(viz));
                 DoubleVector t1 = smaller(smaller(load4(nodes, base + fx).sub(vox).mul(vix),
@@ -108,7 +108,7 @@ public final class VectorWalk {
                         .and(t0.compare(VectorOperators.LE, cull))
                         .and(t1.compare(VectorOperators.GE, 0));
                 if (cost != null) {
-                    tested += bvh.childCount(node);
+                    tested += WideBvh.childrenAt(nodes, first, 4);
                 }
                 if (entered.anyTrue()) {
                     DoubleVector entry = INFINITY4.blend(t0, entered);
@@ -139,17 +139,18 @@ public final class VectorWalk {
             } else {
                 // The same leaf loop as walk8's (and, without the packed indices, the binary walk's): each walk keeps
                 // its own copy inline, for the JIT (the loop as a method of its own: within the spread, stop 16).
-                for (int k = WideBvh.leafFirst(child), end = k + WideBvh.leafCount(child); k < end; k++) {
-                    int e = order[k], a, b, c;
+                for (int at = WideBvh.leafFirst(child), end = at + WideBvh.ENTRY_FLOATS * WideBvh.leafCount(child);
+                        at < end; at += WideBvh.ENTRY_FLOATS) {
+                    int e = child(nodes, at), a, b, c; // (WideBvh.withEntriesInline: the id, then the payload)
                     double[] p;
                     if (copy != null) {
                         p = copy;
-                        a = 9 * k;
+                        a = 9 * child(nodes, at + 1);
                         b = a + 3;
                         c = a + 6;
-                    } else if (corners != null) {
+                    } else if (packed) {
                         p = pos[e >>> sh];
-                        long v = corners[k];
+                        long v = child(nodes, at + 1) & 0xffffffffL | (long) child(nodes, at + 2) << 32;
                         a = 3 * (int) (v & TriangleBvh.VERTEX_MASK);
                         b = 3 * (int) (v >>> TriangleBvh.VERTEX_BITS & TriangleBvh.VERTEX_MASK);
                         c = 3 * (int) (v >>> 2 * TriangleBvh.VERTEX_BITS);
@@ -205,7 +206,7 @@ public final class VectorWalk {
      * JVM on a noisy host (a second copy of the old walk moved by up to 17 % in the same runs);
      * the same on shadow segments.
      */
-    static double walk8(TriangleBvh mesh, WideBvh bvh, int[] order, double[] copy, long[] corners, double[][] pos,
+    static double walk8(TriangleBvh mesh, WideBvh bvh, double[] copy, boolean packed, double[][] pos,
             int[][] tris, double ox, double oy, double oz, double ix, double iy, double iz, int kx, int ky, int kz, double okx,
             double oky, double okz, double sx, double sy, double sz, double maxDistance, boolean anyHit, int[] cost,
             TraversalStack stacks) {
@@ -227,7 +228,7 @@ public final class VectorWalk {
         walk:
         while (true) {
             if (child >= 0) {
-                int node = child, base = 64 * node, first = base + 48; // (WideBvh.childAt: the children follow the boxes)
+                int node = child, base = WideBvh.NODE_ALIGN * node, first = base + 48; // (WideBvh.base: the children follow the boxes)
                 DoubleVector t0 = larger(larger(load8(nodes, base + nx).sub(vox).mul(vix),
                         load8(nodes, base + ny).sub(voy).mul(viy)), load8(nodes, base + nz).sub(voz).mul(viz));
                 DoubleVector t1 = smaller(smaller(load8(nodes, base + fx).sub(vox).mul(vix),
@@ -236,7 +237,7 @@ public final class VectorWalk {
                         .and(t0.compare(VectorOperators.LE, cull))
                         .and(t1.compare(VectorOperators.GE, 0));
                 if (cost != null) {
-                    tested += bvh.childCount(node);
+                    tested += WideBvh.childrenAt(nodes, first, 8);
                 }
                 if (entered.anyTrue()) {
                     INFINITY8.blend(t0, entered).intoArray(lanes, 0);
@@ -271,17 +272,18 @@ public final class VectorWalk {
                 }
             } else {
                 // The same leaf loop as walk4's: each walk keeps its own copy inline, for the JIT.
-                for (int k = WideBvh.leafFirst(child), end = k + WideBvh.leafCount(child); k < end; k++) {
-                    int e = order[k], a, b, c;
+                for (int at = WideBvh.leafFirst(child), end = at + WideBvh.ENTRY_FLOATS * WideBvh.leafCount(child);
+                        at < end; at += WideBvh.ENTRY_FLOATS) {
+                    int e = child(nodes, at), a, b, c; // (WideBvh.withEntriesInline: the id, then the payload)
                     double[] p;
                     if (copy != null) {
                         p = copy;
-                        a = 9 * k;
+                        a = 9 * child(nodes, at + 1);
                         b = a + 3;
                         c = a + 6;
-                    } else if (corners != null) {
+                    } else if (packed) {
                         p = pos[e >>> sh];
-                        long v = corners[k];
+                        long v = child(nodes, at + 1) & 0xffffffffL | (long) child(nodes, at + 2) << 32;
                         a = 3 * (int) (v & TriangleBvh.VERTEX_MASK);
                         b = 3 * (int) (v >>> TriangleBvh.VERTEX_BITS & TriangleBvh.VERTEX_MASK);
                         c = 3 * (int) (v >>> 2 * TriangleBvh.VERTEX_BITS);
@@ -367,7 +369,7 @@ public final class VectorWalk {
      * {@code +∞} (some axis is not parallel, and its distances are finite: at most
      * {@code 2⁶¹·2⁴⁴} in magnitude), so the lanes not entered are marked by {@code +∞}.
      */
-    static double walk8Float(TriangleBvh mesh, WideBvh bvh, int[] order, double[] copy, long[] corners, double[][] pos,
+    static double walk8Float(TriangleBvh mesh, WideBvh bvh, double[] copy, boolean packed, double[][] pos,
             int[][] tris, double ix, double iy, double iz, int kx, int ky, int kz, double okx,
             double oky, double okz, double sx, double sy, double sz, double maxDistance, boolean anyHit, int[] cost,
             TraversalStack stacks) {
@@ -392,7 +394,7 @@ public final class VectorWalk {
         walk:
         while (true) {
             if (child >= 0) {
-                int node = child, base = 64 * node, first = base + 48; // (WideBvh.childAt: the children follow the boxes)
+                int node = child, base = WideBvh.NODE_ALIGN * node, first = base + 48; // (WideBvh.base: the children follow the boxes)
                 FloatVector t0 = larger(larger(FloatVector.fromArray(F8, nodes, base + nx).sub(vox).mul(vix),
                         FloatVector.fromArray(F8, nodes, base + ny).sub(voy).mul(viy)),
                         FloatVector.fromArray(F8, nodes, base + nz).sub(voz).mul(viz));
@@ -403,7 +405,7 @@ public final class VectorWalk {
                         .and(t0.compare(VectorOperators.LE, cull))
                         .and(t1.compare(VectorOperators.GE, low));
                 if (cost != null) {
-                    tested += bvh.childCount(node);
+                    tested += WideBvh.childrenAt(nodes, first, 8);
                 }
                 if (entered.anyTrue()) {
                     // The entered lanes as bits: their entries, the others +∞, stored and scanned.
@@ -442,17 +444,18 @@ public final class VectorWalk {
                 }
             } else {
                 // The same leaf loop as walk4's: each walk keeps its own copy inline, for the JIT.
-                for (int k = WideBvh.leafFirst(child), end = k + WideBvh.leafCount(child); k < end; k++) {
-                    int e = order[k], a, b, c;
+                for (int at = WideBvh.leafFirst(child), end = at + WideBvh.ENTRY_FLOATS * WideBvh.leafCount(child);
+                        at < end; at += WideBvh.ENTRY_FLOATS) {
+                    int e = child(nodes, at), a, b, c; // (WideBvh.withEntriesInline: the id, then the payload)
                     double[] p;
                     if (copy != null) {
                         p = copy;
-                        a = 9 * k;
+                        a = 9 * child(nodes, at + 1);
                         b = a + 3;
                         c = a + 6;
-                    } else if (corners != null) {
+                    } else if (packed) {
                         p = pos[e >>> sh];
-                        long v = corners[k];
+                        long v = child(nodes, at + 1) & 0xffffffffL | (long) child(nodes, at + 2) << 32;
                         a = 3 * (int) (v & TriangleBvh.VERTEX_MASK);
                         b = 3 * (int) (v >>> TriangleBvh.VERTEX_BITS & TriangleBvh.VERTEX_MASK);
                         c = 3 * (int) (v >>> 2 * TriangleBvh.VERTEX_BITS);

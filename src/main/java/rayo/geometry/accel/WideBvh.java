@@ -29,6 +29,14 @@ package rayo.geometry.accel;
  * {@code order[first .. first+count−1]} are the primitive ids of a leaf. The root is node 0;
  * a tree of a single leaf is a root with that leaf in slot 0.
  *
+ * <p><b>The entries inline</b> ({@link #withEntriesInline}, the layout {@link TriangleBvh}'s walks
+ * read): each node's {@code 7w} floats are followed by the entries of its leaf children, three
+ * floats each (the primitive id and a 64-bit payload, the triangle's packed vertex indices),
+ * padded to 64 bytes; a child is then stored as its start ÷ 16 and a leaf by where its entries
+ * are. A walk that enters a leaf finds its entries in the lines after the node it has just read,
+ * not behind a load from an array of their own (stop 28: 1.06–1.20× on incoherent rays,
+ * 1.07–1.16× on shadow segments in one JVM, on JDK 17 and 25, for the same memory).
+ *
  * <p><b>Collapsing</b>: the optimal collapse of Ylitie, Karras and Laine ("Efficient
  * Incoherent Ray Traversal on GPUs Through Compressed Wide BVHs", HPG 2017). Each subtree of
  * the binary tree becomes, in the slots of its wide parent, a leaf, a wide node of its own,
@@ -71,6 +79,10 @@ public final class WideBvh {
 
     /** The widest node: {@link TraversalStack} is sized for it. */
     public static final int MAX_WIDTH = 8;
+    /** The floats of a leaf entry when the entries are inline ({@link #withEntriesInline}): the id and a long's two halves. */
+    public static final int ENTRY_FLOATS = 3;
+    /** With the entries inline, every node starts at a multiple of this many floats (64 bytes). */
+    public static final int NODE_ALIGN = 16;
     /** An empty child slot: a leaf of no primitives behind an empty box. */
     public static final int EMPTY = -1;
     /** The most primitives a tree can hold: leaf starts are stored in 27 bits. */
@@ -91,8 +103,15 @@ public final class WideBvh {
     public final int width;
     /** The nodes, {@code 8w} floats each: their children's boxes, the children, padding (see the class comment). */
     public final float[] nodes;
-    /** The primitive ids in leaf order. */
+    /** The primitive ids in leaf order; null when {@link #entriesInline} (the entries are then in {@link #nodes}). */
     public final int[] order;
+    /**
+     * Whether each node's leaf entries follow it in {@link #nodes} ({@link #withEntriesInline}),
+     * rather than being positions in {@link #order}.
+     */
+    public final boolean entriesInline;
+    /** When {@link #entriesInline}: where each node starts in {@link #nodes}, in node order; else null. */
+    private final int[] starts;
     /** The most nodes a walk can keep pending: {@code w − 1} per level, plus the {@code w} of the last node. */
     public final int stackNeed;
     /**
@@ -116,14 +135,16 @@ public final class WideBvh {
     final float[] rootBox;
 
     private WideBvh(int width, float[] nodes, int[] order, int stackNeed) {
-        this(width, nodes, order, stackNeed, false, 0, null);
+        this(width, nodes, order, null, stackNeed, false, 0, null);
     }
 
-    private WideBvh(int width, float[] nodes, int[] order, int stackNeed, boolean floatBoxes,
+    private WideBvh(int width, float[] nodes, int[] order, int[] starts, int stackNeed, boolean floatBoxes,
             double floatExtent, float[] rootBox) {
         this.width = width;
         this.nodes = nodes;
         this.order = order;
+        this.entriesInline = starts != null;
+        this.starts = starts;
         this.stackNeed = stackNeed;
         this.floatBoxes = floatBoxes;
         this.floatExtent = floatExtent;
@@ -157,8 +178,9 @@ public final class WideBvh {
      * @throws IllegalArgumentException if this tree is not 8 wide, or is already widened
      */
     public WideBvh widenedForFloatBoxes() {
-        if (width != MAX_WIDTH || floatBoxes) {
-            throw new IllegalArgumentException("only an 8-wide tree not yet widened is widened for float boxes");
+        if (width != MAX_WIDTH || floatBoxes || entriesInline) {
+            throw new IllegalArgumentException("only an 8-wide tree not yet widened, its entries not yet inline,"
+                    + " is widened for float boxes");
         }
         double extent = coordinateExtent();
         double w = FloatBoxes.widening(extent);
@@ -174,7 +196,7 @@ public final class WideBvh {
                 }
             }
         }
-        return new WideBvh(width, widened, order, stackNeed, true, extent, rootUnion(widened));
+        return new WideBvh(width, widened, order, null, stackNeed, true, extent, rootUnion(widened));
     }
 
     /** The union of the root's children's boxes in {@code nodes} (laid out as {@link #nodes}), six floats. */
@@ -211,9 +233,150 @@ public final class WideBvh {
         return new WideBvh(width, c.nodes(), binary.order, (width - 1) * (c.depth + 1) + width);
     }
 
+    /**
+     * This tree with each node's leaf entries laid out right after it in {@link #nodes}, a copy
+     * (the same boxes, children and leaves): node by node, the node's {@code 7w} floats (boxes,
+     * then children) and then, for each leaf child in slot order, its entries, each
+     * {@value #ENTRY_FLOATS} floats of raw bits ({@link Float#intBitsToFloat}): the primitive
+     * id, then the low and high halves of {@code payload[k]}, {@code k} the entry's position in
+     * {@link #order}; the whole padded with zeros to a multiple of {@value #NODE_ALIGN} floats,
+     * so that every node starts where the nodes of the fixed layout do, 16 bytes into a cache
+     * line. An inner child is then stored as its start ÷ {@value #NODE_ALIGN} ({@link #base}
+     * multiplies back), a leaf as {@code leafCode(start of its entries, count)}.
+     *
+     * <p>Why: a walk that reaches a leaf reads its entries right after its parent's boxes, in
+     * the lines that follow the ones it has just read, instead of from an array of their own,
+     * which was a wait on memory before the wait on the triangles' corners (stop 28: 1.06–1.20×
+     * on incoherent rays and 1.07–1.15× on shadow segments in one JVM, docs/benchmarks.md).
+     * It takes what {@link #order} and a separate array of payloads took, and the padding.
+     *
+     * @param payload a long per entry of {@link #order}: for a triangle tree its packed vertex
+     *     indices, or its position in the corners' copy
+     * @throws IllegalArgumentException if this tree's entries are already inline, or the nodes
+     *     and entries would not fit one array with leaf codes of 27 bits
+     */
+    public WideBvh withEntriesInline(long[] payload) {
+        if (entriesInline || payload.length != order.length) {
+            throw new IllegalArgumentException(entriesInline ? "the entries are already inline"
+                    : payload.length + " payloads for " + order.length + " leaf entries");
+        }
+        int n = nodeCount();
+        int[] start = new int[n];
+        long size = 0;
+        for (int node = 0; node < n; node++) {
+            start[node] = (int) size;
+            long len = 7L * width;
+            for (int c = 0; c < width; c++) {
+                int child = child(node, c);
+                if (child != EMPTY && child < 0) {
+                    len += ENTRY_FLOATS * leafCount(child);
+                }
+            }
+            size += (len + NODE_ALIGN - 1) / NODE_ALIGN * NODE_ALIGN;
+            if (size > MAX_PRIMITIVES) {
+                throw new IllegalArgumentException("the nodes and their leaf entries would take more than "
+                        + MAX_PRIMITIVES + " floats");
+            }
+        }
+        float[] out = new float[(int) size];
+        for (int node = 0; node < n; node++) {
+            int b = start[node], at = b + 7 * width;
+            System.arraycopy(nodes, base(node), out, b, 6 * width);
+            for (int c = 0; c < width; c++) {
+                int child = child(node, c), code;
+                if (child == EMPTY) {
+                    code = EMPTY;
+                } else if (child >= 0) {
+                    code = start[child] / NODE_ALIGN;
+                } else {
+                    int first = leafFirst(child), count = leafCount(child);
+                    code = leafCode(at, count);
+                    for (int k = first; k < first + count; k++) {
+                        out[at++] = Float.intBitsToFloat(order[k]);
+                        out[at++] = Float.intBitsToFloat((int) payload[k]);
+                        out[at++] = Float.intBitsToFloat((int) (payload[k] >>> 32));
+                    }
+                }
+                out[b + 6 * width + c] = Float.intBitsToFloat(code);
+            }
+        }
+        return new WideBvh(width, out, null, start, stackNeed, floatBoxes, floatExtent, rootBox);
+    }
+
+    /**
+     * The same tree, its entries inline, with new payloads: {@code payload[k]} for the
+     * {@code k}-th entry of {@link #entryOrder()}, a copy.
+     *
+     * @throws IllegalArgumentException if the entries are not inline, or {@code payload} is not
+     *     one long per entry
+     */
+    public WideBvh withPayloads(long[] payload) {
+        int[] ids = entryOrder();
+        if (payload.length != ids.length) {
+            throw new IllegalArgumentException(payload.length + " payloads for " + ids.length + " leaf entries");
+        }
+        float[] out = nodes.clone();
+        int k = 0;
+        for (int node = 0; node < nodeCount(); node++) {
+            for (int c = 0; c < width; c++) {
+                int child = child(node, c);
+                if (child != EMPTY && child < 0) {
+                    for (int i = 0, at = leafFirst(child); i < leafCount(child); i++, at += ENTRY_FLOATS, k++) {
+                        out[at + 1] = Float.intBitsToFloat((int) payload[k]);
+                        out[at + 2] = Float.intBitsToFloat((int) (payload[k] >>> 32));
+                    }
+                }
+            }
+        }
+        return new WideBvh(width, out, null, starts, stackNeed, floatBoxes, floatExtent, rootBox);
+    }
+
+    /**
+     * The leaf entries in the order the nodes hold them (node by node, the leaf children in slot
+     * order): {@link #order} itself when the entries are not inline.
+     */
+    public int[] entryOrder() {
+        if (!entriesInline) {
+            return order;
+        }
+        int count = 0;
+        for (int node = 0; node < nodeCount(); node++) {
+            for (int c = 0; c < width; c++) {
+                int child = child(node, c);
+                count += child != EMPTY && child < 0 ? leafCount(child) : 0;
+            }
+        }
+        int[] ids = new int[count];
+        int k = 0;
+        for (int node = 0; node < nodeCount(); node++) {
+            for (int c = 0; c < width; c++) {
+                int child = child(node, c);
+                for (int i = 0; child != EMPTY && child < 0 && i < leafCount(child); i++) {
+                    ids[k++] = leafEntry(child, i);
+                }
+            }
+        }
+        return ids;
+    }
+
+    /** The primitive id of entry {@code i} of leaf {@code child}, in either layout. */
+    public int leafEntry(int child, int i) {
+        return entriesInline ? Float.floatToRawIntBits(nodes[leafFirst(child) + ENTRY_FLOATS * i])
+                : order[leafFirst(child) + i];
+    }
+
+    /** The payload of entry {@code i} of leaf {@code child} ({@link #withEntriesInline}); the entries must be inline. */
+    public long leafPayload(int child, int i) {
+        if (!entriesInline) {
+            throw new IllegalStateException("the entries are not inline: a leaf entry has no payload");
+        }
+        int at = leafFirst(child) + ENTRY_FLOATS * i;
+        return Float.floatToRawIntBits(nodes[at + 1]) & 0xffffffffL | (long) Float.floatToRawIntBits(nodes[at + 2]) << 32;
+    }
+
     /** The number of nodes. */
     public int nodeCount() {
-        return nodes.length / stride(width);
+        return entriesInline ? starts.length : nodes.length / stride(width);
     }
 
     /** The floats of a node of a {@code width}-wide tree: {@code 8w} (see the class comment). */
@@ -223,21 +386,30 @@ public final class WideBvh {
 
     /**
      * Where child {@code c} of node {@code node} is stored in the nodes of a {@code width}-wide
-     * tree: after the node's {@code 6w} box floats. (The walks inline this as {@code 64·node + 48 + c}
-     * and {@code 32·node + 24 + c}.)
+     * tree in the fixed layout: after the node's {@code 6w} box floats. (The walks read the
+     * entries-inline layout: {@code 16·code + 48 + c} and {@code 16·code + 24 + c}.)
      */
     static int childAt(int width, int node, int c) {
         return stride(width) * node + 6 * width + c;
     }
 
-    /** Where node {@code node} starts in {@link #nodes}: {@code 8w·node}; its boxes' faces are {@code w} floats apart. */
+    /**
+     * Where node {@code node} (its index in node order) starts in {@link #nodes}: {@code 8w·node},
+     * or with the entries inline where {@link #withEntriesInline} put it; its boxes' faces are
+     * {@code w} floats apart, its children after them.
+     */
     public int base(int node) {
-        return stride(width) * node;
+        return entriesInline ? starts[node] : stride(width) * node;
     }
 
-    /** Child {@code c} of node {@code node}: an inner node's index, a leaf's code, or {@link #EMPTY}. */
+    /**
+     * Child {@code c} of node {@code node}: an inner node's index, a leaf's code, or
+     * {@link #EMPTY}. (With the entries inline, {@link #nodes} holds an inner child as its
+     * start ÷ {@value #NODE_ALIGN}, which the walks multiply back; this gives its index.)
+     */
     public int child(int node, int c) {
-        return Float.floatToRawIntBits(nodes[childAt(width, node, c)]);
+        int child = Float.floatToRawIntBits(nodes[base(node) + 6 * width + c]);
+        return entriesInline && child >= 0 ? java.util.Arrays.binarySearch(starts, NODE_ALIGN * child) : child;
     }
 
     /**
@@ -257,12 +429,21 @@ public final class WideBvh {
         return n;
     }
 
+    /** The children that are not empty slots among the {@code width} stored at {@code first} in {@code nodes} (a walk's count of box tests). */
+    static int childrenAt(float[] nodes, int first, int width) {
+        int n = 0;
+        for (int c = 0; c < width; c++) {
+            n += Float.floatToRawIntBits(nodes[first + c]) == EMPTY ? 0 : 1;
+        }
+        return n;
+    }
+
     /** Whether a child code is a leaf (or an empty slot). */
     public static boolean isLeaf(int child) {
         return child < 0;
     }
 
-    /** The first leaf-order position of leaf {@code child}. */
+    /** The first leaf-order position of leaf {@code child}; with the entries inline, where its first entry is in {@link #nodes}. */
     public static int leafFirst(int child) {
         return ~child >>> 4;
     }
@@ -272,7 +453,8 @@ public final class WideBvh {
         return ~child & 15;
     }
 
-    static int leafCode(int first, int count) {
+    /** The code of a leaf of {@code count} primitives (at most 15) at {@code first}: {@code ~(first << 4 | count)}. */
+    public static int leafCode(int first, int count) {
         return ~(first << 4 | count);
     }
 
