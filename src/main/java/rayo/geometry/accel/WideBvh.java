@@ -35,7 +35,7 @@ package rayo.geometry.accel;
  * padded to 64 bytes; a child is then stored as its start ÷ 16 and a leaf by where its entries
  * are. A walk that enters a leaf finds its entries in the lines after the node it has just read,
  * not behind a load from an array of their own (stop 28: 1.06–1.20× on incoherent rays,
- * 1.07–1.16× on shadow segments in one JVM, on JDK 17 and 25, for the same memory).
+ * 1.07–1.25× on shadow segments in one JVM, on JDK 17 and 25, for the same memory).
  *
  * <p><b>Collapsing</b>: the optimal collapse of Ylitie, Karras and Laine ("Efficient
  * Incoherent Ray Traversal on GPUs Through Compressed Wide BVHs", HPG 2017). Each subtree of
@@ -247,8 +247,9 @@ public final class WideBvh {
      * <p>Why: a walk that reaches a leaf reads its entries right after its parent's boxes, in
      * the lines that follow the ones it has just read, instead of from an array of their own,
      * which was a wait on memory before the wait on the triangles' corners (stop 28: 1.06–1.20×
-     * on incoherent rays and 1.07–1.15× on shadow segments in one JVM, docs/benchmarks.md).
-     * It takes what {@link #order} and a separate array of payloads took, and the padding.
+     * on incoherent rays and 1.07–1.25× on shadow segments in one JVM, no change on camera rays;
+     * docs/benchmarks.md). It takes what {@link #order} and a separate array of payloads took,
+     * and the padding.
      *
      * @param payload a long per entry of {@link #order}: for a triangle tree its packed vertex
      *     indices, or its position in the corners' copy
