@@ -461,10 +461,12 @@ public final class Scene {
          * three corners, side by side in the order of its leaves (off by default). A leaf's
          * triangles are then one sequential read from the tree instead of a lookup of their
          * vertex indices and three reads of the mesh's vertices. That costs 72 bytes a triangle
-         * (the lecture scene goes from 60.1 to 124.1 bytes a triangle, meshes included), and on
-         * a 2-core AMD EPYC it made camera rays 1.04–1.10×, incoherent rays 1.09× and shadow
-         * segments 1.10–1.11× as fast (docs/benchmarks.md, stop 19): worth it where the memory
-         * is there. The answers are the same bit for bit:
+         * (the lecture scene goes from 62.0 to 134.0 bytes a triangle, meshes included). On a
+         * 2-core AMD EPYC it made camera rays 1.04–1.10×, incoherent rays 1.09× and shadow
+         * segments 1.10–1.11× as fast (docs/benchmarks.md, stop 19), but since the tree keeps
+         * each leaf's entries right after its node (stop 28) it saves no wait the default
+         * layout still has, and measured 0.85–1.09×: not worth its memory today. The answers
+         * are the same bit for bit:
          * the same corners go through the same triangle test. It applies to the meshes placed as
          * they are (every object of an OBJ file); instanced meshes keep their own compact trees.
          * For a file, {@code Scene.load(file).toBuilder().copyCornersIntoLeaves(true).build()}:

@@ -34,11 +34,12 @@ import java.util.Arrays;
  * entry {@code k} copied in leaf order ({@code x, y, z} of {@code a}, then {@code b}, then
  * {@code c}; in the wide tree {@code k} is the entry's payload, its place in
  * {@link WideBvh#entryOrder()}), so a leaf's triangles lie side by side and one load from the
- * entry, with no index to follow: 72 bytes a triangle instead of the packed indices' 8 (the lecture scene's memory
- * goes from 60.1 to 124.1 bytes a triangle), for 1.04–1.10× on camera rays, 1.09× on incoherent
- * ones and 1.10–1.11× on shadow segments with the 4-wide walk (1.06, 1.13 and 1.09× with the
- * scalar one), in one JVM (docs/benchmarks.md, stop 19). The same corners and the same kernel,
- * so the same answers bit for bit.
+ * entry, with no index to follow: 72 bytes a triangle more (the lecture scene's memory goes
+ * from 62.0 to 134.0 bytes a triangle). That was 1.04–1.10× on camera rays, 1.09× on
+ * incoherent ones and 1.10–1.11× on shadow segments with the 4-wide walk (1.06, 1.13 and 1.09×
+ * with the scalar one) in one JVM (docs/benchmarks.md, stop 19); with the entries after their
+ * node (stop 28) the copy is one wait after the node, as the meshes' vertices are, and it
+ * measured 0.85–1.09×. The same corners and the same kernel, so the same answers bit for bit.
  *
  * <p>Of hits at equal {@code t}, the walks keep the least leaf entry (the first part, then
  * the least triangle index), so the triangle named does not depend on the tree's shape.
