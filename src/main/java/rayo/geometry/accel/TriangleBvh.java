@@ -16,8 +16,8 @@ import java.util.Arrays;
  * per walk. Both walks give the same {@code t} for every ray.
  *
  * <p><b>Leaf entries</b>: a leaf's primitives are {@code order[first .. first+count−1]} (in the
- * wide tree, its entries after its node), each {@code part << shift | triangle} in one int, so one part or many cost the same 4 bytes a
- * triangle and one lookup: {@code shift = 31 − ⌈log₂ parts⌉}, and every part has at most
+ * wide tree, its entries after its node), each {@code part << shift | triangle} in one int, so
+ * one part or many cost the same 4 bytes a triangle and one lookup: {@code shift = 31 − ⌈log₂ parts⌉}, and every part has at most
  * {@code 2^shift} triangles ({@link #fits}).
  *
  * <p><b>Leaf vertices</b>: the wide walk reads a leaf's triangles from the leaf's entries, which
@@ -69,7 +69,7 @@ public final class TriangleBvh {
      */
     private final double[] corners;
 
-    /** The bits of one vertex index in {@link #vertices}. */
+    /** The bits of one vertex index in a leaf entry's packed indices ({@link #pack}). */
     static final int VERTEX_BITS = 21;
     static final long VERTEX_MASK = (1L << VERTEX_BITS) - 1;
 
@@ -161,7 +161,7 @@ public final class TriangleBvh {
         return triangles >= 0 && triangles <= Integer.MAX_VALUE / 9;
     }
 
-    /** Whether the walks read the triangles' corners from the leaf-order copy of their indices (not the parts' index arrays). */
+    /** Whether the walks read the triangles' corners through the packed vertex indices of their leaf entries (not the parts' index arrays). */
     public boolean packsVertices() {
         return packed;
     }

@@ -150,7 +150,7 @@ public final class VectorWalk {
                         c = a + 6;
                     } else if (packed) {
                         p = pos[e >>> sh];
-                        long v = child(nodes, at + 1) & 0xffffffffL | (long) child(nodes, at + 2) << 32;
+                        long v = WideBvh.payloadAt(nodes, at);
                         a = 3 * (int) (v & TriangleBvh.VERTEX_MASK);
                         b = 3 * (int) (v >>> TriangleBvh.VERTEX_BITS & TriangleBvh.VERTEX_MASK);
                         c = 3 * (int) (v >>> 2 * TriangleBvh.VERTEX_BITS);
@@ -283,7 +283,7 @@ public final class VectorWalk {
                         c = a + 6;
                     } else if (packed) {
                         p = pos[e >>> sh];
-                        long v = child(nodes, at + 1) & 0xffffffffL | (long) child(nodes, at + 2) << 32;
+                        long v = WideBvh.payloadAt(nodes, at);
                         a = 3 * (int) (v & TriangleBvh.VERTEX_MASK);
                         b = 3 * (int) (v >>> TriangleBvh.VERTEX_BITS & TriangleBvh.VERTEX_MASK);
                         c = 3 * (int) (v >>> 2 * TriangleBvh.VERTEX_BITS);
@@ -455,7 +455,7 @@ public final class VectorWalk {
                         c = a + 6;
                     } else if (packed) {
                         p = pos[e >>> sh];
-                        long v = child(nodes, at + 1) & 0xffffffffL | (long) child(nodes, at + 2) << 32;
+                        long v = WideBvh.payloadAt(nodes, at);
                         a = 3 * (int) (v & TriangleBvh.VERTEX_MASK);
                         b = 3 * (int) (v >>> TriangleBvh.VERTEX_BITS & TriangleBvh.VERTEX_MASK);
                         c = 3 * (int) (v >>> 2 * TriangleBvh.VERTEX_BITS);

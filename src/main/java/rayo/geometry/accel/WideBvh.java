@@ -371,7 +371,11 @@ public final class WideBvh {
         if (!entriesInline) {
             throw new IllegalStateException("the entries are not inline: a leaf entry has no payload");
         }
-        int at = leafFirst(child) + ENTRY_FLOATS * i;
+        return payloadAt(nodes, leafFirst(child) + ENTRY_FLOATS * i);
+    }
+
+    /** The payload of the inline entry at {@code at} in {@code nodes}: the two floats after its id, low half first. */
+    static long payloadAt(float[] nodes, int at) {
         return Float.floatToRawIntBits(nodes[at + 1]) & 0xffffffffL | (long) Float.floatToRawIntBits(nodes[at + 2]) << 32;
     }
 
