@@ -96,26 +96,26 @@ class MeshBvhTest {
             long[] payload = new long[fixed.order.length];
             java.util.Arrays.setAll(payload, k -> 0x9E3779B97F4A7C15L * (fixed.order[k] + 1));
             for (WideBvh wide : new WideBvh[] {fixed, fixed.withEntriesInline(payload)}) {
-            assertEquals(width, wide.width);
-            assertEquals(fixed.nodeCount(), wide.nodeCount(), "the same nodes with the entries inline");
-            int[] seen = new int[mesh.getTriangleCount()];
-            int[] nodesSeen = new int[wide.nodeCount()];
-            int depth = checkWideNode(mesh, wide, 0, seen, nodesSeen);
-            for (int tri = 0; tri < seen.length; tri++) {
-                assertEquals(mesh.isDegenerate(tri) ? 0 : 1, seen[tri], "triangle " + tri + " appears once unless degenerate");
-            }
-            for (int n = 0; n < nodesSeen.length; n++) {
-                assertEquals(1, nodesSeen[n], "node " + n + " is reached once");
-            }
-            assertTrue(depth <= binary.depth + 1, "no deeper than the binary tree: " + depth + " > " + binary.depth);
-            assertTrue(wide.stackNeed <= TraversalStack.WIDE_SIZE, "the walk's stack fits");
-            assertTrue(wide.nodeCount() <= Math.max(1, binary.nodeCount() / 2),
-                    wide.nodeCount() + " wide nodes for " + binary.nodeCount() + " binary ones");
-            for (int near : new int[] {wide.nearX(1), wide.nearX(-1), wide.nearY(1), wide.nearY(-1), wide.nearZ(1),
-                    wide.nearZ(-1)}) {
-                assertEquals(near, wide.far(wide.far(near)), "far of far is near");
-                assertEquals(3 * width, Math.abs(wide.far(near) - near), "near and far of one axis are 3w apart");
-            }
+                assertEquals(width, wide.width);
+                assertEquals(fixed.nodeCount(), wide.nodeCount(), "the same nodes with the entries inline");
+                int[] seen = new int[mesh.getTriangleCount()];
+                int[] nodesSeen = new int[wide.nodeCount()];
+                int depth = checkWideNode(mesh, wide, 0, seen, nodesSeen);
+                for (int tri = 0; tri < seen.length; tri++) {
+                    assertEquals(mesh.isDegenerate(tri) ? 0 : 1, seen[tri], "triangle " + tri + " appears once unless degenerate");
+                }
+                for (int n = 0; n < nodesSeen.length; n++) {
+                    assertEquals(1, nodesSeen[n], "node " + n + " is reached once");
+                }
+                assertTrue(depth <= binary.depth + 1, "no deeper than the binary tree: " + depth + " > " + binary.depth);
+                assertTrue(wide.stackNeed <= TraversalStack.WIDE_SIZE, "the walk's stack fits");
+                assertTrue(wide.nodeCount() <= Math.max(1, binary.nodeCount() / 2),
+                        wide.nodeCount() + " wide nodes for " + binary.nodeCount() + " binary ones");
+                for (int near : new int[] {wide.nearX(1), wide.nearX(-1), wide.nearY(1), wide.nearY(-1), wide.nearZ(1),
+                        wide.nearZ(-1)}) {
+                    assertEquals(near, wide.far(wide.far(near)), "far of far is near");
+                    assertEquals(3 * width, Math.abs(wide.far(near) - near), "near and far of one axis are 3w apart");
+                }
             }
         }
     }
