@@ -190,6 +190,7 @@ class MeshBvhTest {
             assertThrows(IllegalArgumentException.class, () -> inline.withEntriesInline(payload), "already inline");
             assertThrows(IllegalArgumentException.class, () -> fixed.withEntriesInline(new long[payload.length + 1]));
             assertThrows(IllegalArgumentException.class, () -> inline.withPayloads(new long[payload.length - 1]));
+            assertThrows(IllegalArgumentException.class, () -> fixed.withPayloads(payload), "not inline: no payloads to replace");
             assertThrows(IllegalStateException.class, () -> fixed.leafPayload(WideBvh.leafCode(0, 1), 0));
         }
     }

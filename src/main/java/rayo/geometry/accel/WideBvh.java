@@ -292,10 +292,9 @@ public final class WideBvh {
                 } else {
                     int first = leafFirst(child), count = leafCount(child);
                     code = leafCode(at, count);
-                    for (int k = first; k < first + count; k++) {
-                        out[at++] = Float.intBitsToFloat(order[k]);
-                        out[at++] = Float.intBitsToFloat((int) payload[k]);
-                        out[at++] = Float.intBitsToFloat((int) (payload[k] >>> 32));
+                    for (int k = first; k < first + count; k++, at += ENTRY_FLOATS) {
+                        out[at] = Float.intBitsToFloat(order[k]);
+                        putPayload(out, at, payload[k]);
                     }
                 }
                 out[b + 6 * width + c] = Float.intBitsToFloat(code);
@@ -312,24 +311,44 @@ public final class WideBvh {
      *     one long per entry
      */
     public WideBvh withPayloads(long[] payload) {
-        int[] ids = entryOrder();
-        if (payload.length != ids.length) {
-            throw new IllegalArgumentException(payload.length + " payloads for " + ids.length + " leaf entries");
+        if (!entriesInline || payload.length != entryCount()) {
+            throw new IllegalArgumentException(!entriesInline ? "the entries are not inline"
+                    : payload.length + " payloads for " + entryCount() + " leaf entries");
         }
         float[] out = nodes.clone();
         int k = 0;
         for (int node = 0; node < nodeCount(); node++) {
             for (int c = 0; c < width; c++) {
-                int child = child(node, c);
-                if (child != EMPTY && child < 0) {
-                    for (int i = 0, at = leafFirst(child); i < leafCount(child); i++, at += ENTRY_FLOATS, k++) {
-                        out[at + 1] = Float.intBitsToFloat((int) payload[k]);
-                        out[at + 2] = Float.intBitsToFloat((int) (payload[k] >>> 32));
-                    }
+                int child = storedChild(node, c);
+                for (int i = 0, at = leafFirst(child); child < 0 && i < leafCount(child); i++, at += ENTRY_FLOATS) {
+                    putPayload(out, at, payload[k++]);
                 }
             }
         }
         return new WideBvh(width, out, null, starts, stackNeed, floatBoxes, floatExtent, rootBox);
+    }
+
+    /** Writes {@code payload} into the inline entry at {@code at}: the two floats after its id, low half first ({@link #payloadAt}). */
+    private static void putPayload(float[] nodes, int at, long payload) {
+        nodes[at + 1] = Float.intBitsToFloat((int) payload);
+        nodes[at + 2] = Float.intBitsToFloat((int) (payload >>> 32));
+    }
+
+    /** The number of leaf entries: the primitives the leaves hold, in either layout. */
+    private int entryCount() {
+        int count = 0;
+        for (int node = 0; node < nodeCount(); node++) {
+            for (int c = 0; c < width; c++) {
+                int child = storedChild(node, c);
+                count += child < 0 ? leafCount(child) : 0; // (an empty slot counts 0)
+            }
+        }
+        return count;
+    }
+
+    /** Child {@code c} of node {@code node} as {@link #nodes} stores it (an inner child inline: its start ÷ 16). */
+    private int storedChild(int node, int c) {
+        return Float.floatToRawIntBits(nodes[base(node) + 6 * width + c]);
     }
 
     /**
@@ -340,19 +359,12 @@ public final class WideBvh {
         if (!entriesInline) {
             return order;
         }
-        int count = 0;
-        for (int node = 0; node < nodeCount(); node++) {
-            for (int c = 0; c < width; c++) {
-                int child = child(node, c);
-                count += child != EMPTY && child < 0 ? leafCount(child) : 0;
-            }
-        }
-        int[] ids = new int[count];
+        int[] ids = new int[entryCount()];
         int k = 0;
         for (int node = 0; node < nodeCount(); node++) {
             for (int c = 0; c < width; c++) {
-                int child = child(node, c);
-                for (int i = 0; child != EMPTY && child < 0 && i < leafCount(child); i++) {
+                int child = storedChild(node, c);
+                for (int i = 0; child < 0 && i < leafCount(child); i++) {
                     ids[k++] = leafEntry(child, i);
                 }
             }
@@ -413,7 +425,7 @@ public final class WideBvh {
      * start ÷ {@value #NODE_ALIGN}, which the walks multiply back; this gives its index.)
      */
     public int child(int node, int c) {
-        int child = Float.floatToRawIntBits(nodes[base(node) + 6 * width + c]);
+        int child = storedChild(node, c);
         return entriesInline && child >= 0 ? java.util.Arrays.binarySearch(starts, NODE_ALIGN * child) : child;
     }
 
