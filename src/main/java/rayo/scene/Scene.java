@@ -471,8 +471,9 @@ public final class Scene {
          * they are (every object of an OBJ file); instanced meshes keep their own compact trees.
          * For a file, {@code Scene.load(file).toBuilder().copyCornersIntoLeaves(true).build()}:
          * with the same objects the new scene shares the loaded one's trees and only copies the
-         * corners (12 ms on the lecture scene's 465k triangles, where building the trees again
-         * takes 463 ms: docs/benchmarks.md, stop 20; see {@link Scene#toBuilder}).
+         * corners and the nodes' entries (30 ms on the lecture scene's 465k triangles, where
+         * building the trees again takes 463–618 ms: docs/benchmarks.md, stops 20 and 28; see
+         * {@link Scene#toBuilder}).
          *
          * @param copy whether to copy the corners into the tree's leaves
          * @return this builder
