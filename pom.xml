@@ -224,7 +224,8 @@
             scalar binary walk, this one runs every test that reaches a BVH again with the Vector
             API module, so the vector walk meets the same brute-force, watertightness and Embree
             checks: the 8-wide tree, asked for with -Drayo.vector.width=8, its boxes tested in floats
-            (-Drayo.vector.floatBoxes=true: one 256-bit operation, the AVX2 default since stop 23).
+            (one 256-bit operation; the default, so this run leaves -Drayo.vector.floatBoxes unset and
+            AccelerationTest checks that it is floats: on AVX2 since stop 23, on AVX-512 since stop 29).
             The rays the float test cannot take (extreme origins or directions) go through the
             double walk here too.
           -->
@@ -245,14 +246,14 @@
               <systemPropertyVariables>
                 <rayo.expectVector>true</rayo.expectVector>
                 <rayo.vector.width>8</rayo.vector.width>
-                <rayo.vector.floatBoxes>true</rayo.vector.floatBoxes>
                 <rayo.expectWidth>8</rayo.expectWidth>
               </systemPropertyVariables>
             </configuration>
           </execution>
           <!--
             The 8-wide tree with its boxes tested in doubles (-Drayo.vector.floatBoxes=false: the
-            AVX-512 default), through the geometry and scene tests. Native with 512-bit vectors; on
+            AVX-512 default until stop 29, and the walk of the rays the float test cannot take),
+            through the geometry and scene tests. Native with 512-bit vectors; on
             an AVX2 machine the Vector API emulates the 8-double operations lane by lane: the same
             arithmetic, slower, and the walk is still checked.
           -->

@@ -9,10 +9,10 @@ import rayo.geometry.accel.VectorSupport;
  *     {@code --add-modules jdk.incubator.vector} (Java 17 or later, class path or module
  *     path) on a CPU with 256-bit vectors: each node holds its children's boxes as float
  *     arrays side by side, and one visit tests them all as one vector operation. 8 children,
- *     tested as eight doubles with 512-bit vectors (AVX-512) or as eight floats with 256-bit
- *     ones (AVX2; the boxes widened a few millionths of the scene's size so that the float
- *     test misses nothing; a mesh far from the origin of its coordinates, for its size, gets
- *     4 children tested as doubles). {@code -Drayo.vector.width=4} or {@code 8} and
+ *     tested as eight floats in 256 bits, with AVX2 or AVX-512 (the boxes widened a few
+ *     millionths of the scene's size so that the float test misses nothing; a mesh far from
+ *     the origin of its coordinates, for its size, gets 4 children tested as doubles), or, asked
+ *     for, as eight doubles in 512 bits (AVX-512). {@code -Drayo.vector.width=4} or {@code 8} and
  *     {@code -Drayo.vector.floatBoxes=true} or {@code false} choose;</li>
  * <li><b>binary BVH, scalar slab tests</b> otherwise: nothing but {@code java.base}.</li>
  * </ul>

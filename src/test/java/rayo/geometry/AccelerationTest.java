@@ -34,6 +34,9 @@ class AccelerationTest {
         String floats = System.getProperty("rayo.vector.floatBoxes");
         if (floats != null) {
             assertEquals(Boolean.parseBoolean(floats), rayo.geometry.accel.VectorSupport.FLOAT_BOXES, Acceleration.describe());
+        } else if (rayo.geometry.accel.VectorSupport.WIDTH == 8) {
+            // The default on every machine, AVX-512 too (stop 29: faster than the double test there).
+            assertTrue(rayo.geometry.accel.VectorSupport.FLOAT_BOXES, Acceleration.describe());
         }
     }
 

@@ -21,10 +21,10 @@ public final class VectorSupport {
 
     /**
      * The children per node of the wide trees: 8, eight boxes in one vector operation, as
-     * doubles with 512-bit vectors (AVX-512) or as floats with 256-bit ones (AVX2:
-     * {@link #FLOAT_BOXES}, where a mesh far from the origin of its coordinates, for its size,
-     * gets a 4-wide tree instead: {@link FloatBoxes#treeTaken}); {@code -Drayo.vector.width=4}
-     * or {@code 8} chooses. 0 when the vector walk is off.
+     * floats in 256 bits ({@link #FLOAT_BOXES}, where a mesh far from the origin of its
+     * coordinates, for its size, gets a 4-wide tree instead: {@link FloatBoxes#treeTaken}) or,
+     * asked for, as doubles in 512 bits (AVX-512); {@code -Drayo.vector.width=4} or {@code 8}
+     * chooses. 0 when the vector walk is off.
      */
     public static final int WIDTH = width();
 
@@ -32,8 +32,10 @@ public final class VectorSupport {
      * Whether the 8-wide walk tests a node's boxes as eight floats in one 256-bit operation
      * ({@link VectorWalk#walk8Float}: AVX2) rather than as eight doubles in one 512-bit operation
      * ({@link VectorWalk#walk8}: AVX-512); {@code -Drayo.vector.floatBoxes=true} or {@code false}
-     * chooses. By default, floats where the machine has no 512-bit vectors. False when the
-     * vector walk is off or 4 wide.
+     * chooses. By default floats, on every machine: AVX2 since stop 23, and AVX-512 since stop 29,
+     * where on an AMD Zen 5 the float walk ran 1.15–1.40× the double one in one JVM, on JDK 17
+     * and 25 (docs/benchmarks.md; the double walk was never timed against it on an Intel
+     * AVX-512 machine). False when the vector walk is off or 4 wide.
      */
     public static final boolean FLOAT_BOXES = floatBoxes();
 
@@ -65,7 +67,7 @@ public final class VectorSupport {
             }
             return Integer.parseInt(asked);
         }
-        return 8; // (eight doubles in one operation with AVX-512, eight floats with AVX2: FLOAT_BOXES)
+        return 8; // (eight floats in one operation, FLOAT_BOXES; eight doubles with AVX-512 if asked for)
     }
 
     private static boolean floatBoxes() {
@@ -79,7 +81,7 @@ public final class VectorSupport {
             }
             return Boolean.parseBoolean(asked);
         }
-        return VectorWalk.nativeTreeWidth() < 8;
+        return true; // (stop 29: faster than the double test with AVX-512 too)
     }
 
     private static boolean moduleLoaded() {

@@ -9,10 +9,11 @@ import jdk.incubator.vector.VectorSpecies;
 /**
  * The box tests of a {@link WideBvh} node as one Vector API operation
  * ({@code jdk.incubator.vector}), in the whole walk of the tree: four doubles (256 bits) for a
- * 4-wide node ({@link #walk4}), eight doubles (512 bits, AVX-512) for an 8-wide one
- * ({@link #walk8}), or eight floats (256 bits, AVX2) for an 8-wide one ({@link #walk8Float},
- * the AVX2 default since stop 23; conservative through boxes widened once when the tree is
- * built, so no box a ray meets is missed, and the answers are the same bit for bit). The only class of rayo that
+ * 4-wide node ({@link #walk4}), eight floats (256 bits) for an 8-wide one ({@link #walk8Float},
+ * the default: on AVX2 since stop 23, on AVX-512 since stop 29; conservative through boxes
+ * widened once when the tree is built, so no box a ray meets is missed, and the answers are the
+ * same bit for bit), or, asked for, eight doubles (512 bits, AVX-512) for an 8-wide one
+ * ({@link #walk8}). The only class of rayo that
  * names the incubator module: it is loaded only when {@link VectorSupport#ENABLED} says the
  * module is there, so without {@code --add-modules jdk.incubator.vector} nothing of it runs
  * and the scalar binary walk is used instead.
@@ -55,11 +56,6 @@ public final class VectorWalk {
      */
     static boolean nativeWidth() {
         return DoubleVector.SPECIES_PREFERRED.vectorBitSize() >= D4.vectorBitSize();
-    }
-
-    /** The widest tree whose boxes this machine tests as doubles in one vector operation: 8 with 512-bit vectors (AVX-512), else 4. */
-    static int nativeTreeWidth() {
-        return DoubleVector.SPECIES_PREFERRED.vectorBitSize() >= D8.vectorBitSize() ? 8 : 4;
     }
 
     /**
@@ -326,8 +322,9 @@ public final class VectorWalk {
 
     /**
      * {@link #walk8} with each visit's eight boxes tested as eight floats, one 256-bit operation
-     * (AVX2), where {@link #walk8} needs 512-bit vectors of doubles (AVX-512); chosen by
-     * {@link VectorSupport#FLOAT_BOXES}, for the trees {@link WideBvh#widenedForFloatBoxes}
+     * (AVX2 or AVX-512), where {@link #walk8} needs 512-bit vectors of doubles (AVX-512); chosen by
+     * {@link VectorSupport#FLOAT_BOXES} (the default on every machine: on an AMD Zen 5 with
+     * AVX-512 it ran 1.15–1.40× {@link #walk8} in one JVM, stop 29), for the trees {@link WideBvh#widenedForFloatBoxes}
      * makes and the rays {@link FloatBoxes#setUp} takes, which sets up once per ray the float
      * origin {@code ô}, inverse direction {@code î} and least exit {@code t_low}
      * ({@link TraversalStack#floatRay}). For all eight children at once
