@@ -30,7 +30,7 @@ public final class VectorSupport {
 
     /**
      * Whether the 8-wide walk tests a node's boxes as eight floats in one 256-bit operation
-     * ({@link VectorWalk#walk8Float}: AVX2) rather than as eight doubles in one 512-bit operation
+     * ({@link VectorWalk#walk8Float}: AVX2 or AVX-512) rather than as eight doubles in one 512-bit operation
      * ({@link VectorWalk#walk8}: AVX-512); {@code -Drayo.vector.floatBoxes=true} or {@code false}
      * chooses. By default floats, on every machine: AVX2 since stop 23, and AVX-512 since stop 29,
      * where on an AMD Zen 5 the float walk ran 1.15–1.40× the double one in one JVM, on JDK 17
