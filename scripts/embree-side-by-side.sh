@@ -4,6 +4,8 @@
 # Usage: scripts/embree-side-by-side.sh [OUT]   (default OUT = target/side-by-side)
 #   RAYO_ARGS=--copy-corners scripts/embree-side-by-side.sh OUT   times the scene built with its
 #   corners copied into the leaves (Scene.Builder.copyCornersIntoLeaves), on every rayo run.
+#   RAYO_HUGE_PAGES=off scripts/embree-side-by-side.sh OUT   runs rayo's JVMs without
+#   -XX:+UseTransparentHugePages (the side-by-side runs before stop 31).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 RAYBENCH=../shared/tools/raybench
@@ -23,6 +25,13 @@ VECTOR="--add-modules jdk.incubator.vector"
 # the kernel's first-touch page faults on every new page, which halved intersect's rate (it
 # allocates its CollisionData) on incoherent rays in some runs of stop 12.
 HEAP="-Xms8g -Xmx8g -XX:+AlwaysPreTouch"
+# The heap on 2 MiB pages, as Embree puts its BVH (its os_malloc asks for them with
+# madvise(MADV_HUGEPAGE); the JVM does so for its heap only with this flag): one TLB entry
+# for 512 of the 4 KiB pages an incoherent walk would otherwise miss (stop 31: 1.03-1.29x in
+# interleaved pairs with Embree, docs/benchmarks.md).
+if [ "${RAYO_HUGE_PAGES:-on}" != off ]; then
+    HEAP="$HEAP -XX:+UseTransparentHugePages"
+fi
 # --embree: after each set's own passes, interleaved pairs with Embree (rayo.bench.EmbreePairs).
 PAIRS="--embree $RAYBENCH/build/embree_ref"
 java $VECTOR $HEAP -cp target/benchmarks.jar rayo.bench.RayBench $RAYO_ARGS $PAIRS scenes/lecture/lecture.obj $SETS | tee "$OUT/rayo-jdk17.txt"
