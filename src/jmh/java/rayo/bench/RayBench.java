@@ -96,6 +96,9 @@ public final class RayBench {
         System.out.printf(Locale.ROOT, "scene %s: %d objects, %d triangles, loaded and built in %.0f ms (java %s)%n",
                 files.get(0), scene.getObjectCount(), scene.getTriangleCount(), (System.nanoTime() - t0) / 1e6,
                 System.getProperty("java.version"));
+        // The JVM's flags (the heap's size and pages change the rates; stop 31's huge pages).
+        System.out.println("jvm: " + String.join(" ",
+                java.lang.management.ManagementFactory.getRuntimeMXBean().getInputArguments()));
         System.out.println("walk: " + rayo.geometry.Acceleration.describe()
                 + (scene.copiesCornersIntoLeaves() ? "; corners copied into the leaves" : ""));
         for (String file : files.subList(1, files.size())) {
