@@ -4,8 +4,9 @@
 # Usage: scripts/embree-side-by-side.sh [OUT]   (default OUT = target/side-by-side)
 #   RAYO_ARGS=--copy-corners scripts/embree-side-by-side.sh OUT   times the scene built with its
 #   corners copied into the leaves (Scene.Builder.copyCornersIntoLeaves), on every rayo run.
-#   RAYO_HUGE_PAGES=off scripts/embree-side-by-side.sh OUT   runs rayo's JVMs without
-#   -XX:+UseTransparentHugePages (the side-by-side runs before stop 31).
+#   RAYO_HUGE_PAGES=on scripts/embree-side-by-side.sh OUT   runs rayo's JVMs with their heap on
+#   2 MiB pages (-XX:+UseTransparentHugePages; stop 31's runs 44-46). Not like for like:
+#   embree_ref traces on 4 KiB pages here (its huge pages are its builds' scratch).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 RAYBENCH=../shared/tools/raybench
@@ -25,11 +26,9 @@ VECTOR="--add-modules jdk.incubator.vector"
 # the kernel's first-touch page faults on every new page, which halved intersect's rate (it
 # allocates its CollisionData) on incoherent rays in some runs of stop 12.
 HEAP="-Xms8g -Xmx8g -XX:+AlwaysPreTouch"
-# The heap on 2 MiB pages, as Embree puts its BVH (its os_malloc asks for them with
-# madvise(MADV_HUGEPAGE); the JVM does so for its heap only with this flag): one TLB entry
-# for 512 of the 4 KiB pages an incoherent walk would otherwise miss (stop 31: 1.03-1.29x in
-# interleaved pairs with Embree, docs/benchmarks.md).
-if [ "${RAYO_HUGE_PAGES:-on}" != off ]; then
+# On request, the heap on 2 MiB pages: one TLB entry where 512 pages of 4 KiB need one each
+# (stop 31: 1.03-1.29x in interleaved pairs with Embree, docs/benchmarks.md).
+if [ "${RAYO_HUGE_PAGES:-off}" = on ]; then
     HEAP="$HEAP -XX:+UseTransparentHugePages"
 fi
 # --embree: after each set's own passes, interleaved pairs with Embree (rayo.bench.EmbreePairs).
