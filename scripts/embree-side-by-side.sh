@@ -4,9 +4,12 @@
 # Usage: scripts/embree-side-by-side.sh [OUT]   (default OUT = target/side-by-side)
 #   RAYO_ARGS=--copy-corners scripts/embree-side-by-side.sh OUT   times the scene built with its
 #   corners copied into the leaves (Scene.Builder.copyCornersIntoLeaves), on every rayo run.
-#   RAYO_HUGE_PAGES=on scripts/embree-side-by-side.sh OUT   runs rayo's JVMs with their heap on
-#   2 MiB pages (-XX:+UseTransparentHugePages; stop 31's runs 44-46). Not like for like:
-#   embree_ref traces on 4 KiB pages here (its huge pages are its builds' scratch).
+#   HUGE_PAGES=on scripts/embree-side-by-side.sh OUT   both sides' memory on 2 MiB pages (like for
+#   like, stop 32): rayo's JVMs with -XX:+UseTransparentHugePages, every embree_ref with glibc's
+#   malloc told to ask for them (GLIBC_TUNABLES=glibc.malloc.hugetlb=1, one arena so that none is
+#   left out; glibc 2.35 or later). By default embree_ref traces on 4 KiB pages here.
+#   RAYO_HUGE_PAGES=on scripts/embree-side-by-side.sh OUT   rayo's JVMs alone on 2 MiB pages (stop 31's
+#   runs 44-46): not like for like.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 RAYBENCH=../shared/tools/raybench
@@ -19,6 +22,11 @@ mkdir -p "$OUT"
     --up 0 0 1 --eye 0 -70 40 --target 0 0 0 --fov 45
 [ -x "$RAYBENCH/build/embree_ref" ] || "$RAYBENCH/build.sh"
 mvn -q -Pjmh package -DskipTests
+if [ "${HUGE_PAGES:-off}" = on ]; then
+    # Inherited by every embree_ref, the ones RayBench starts for its pairs too (and by the JVMs,
+    # whose heap is not malloc's: the flag above puts it on huge pages).
+    export GLIBC_TUNABLES=glibc.malloc.hugetlb=1:glibc.malloc.arena_max=1
+fi
 SETS="$OUT/rays/lecture.primary.rays $OUT/rays/lecture.random.rays $OUT/rays/lecture.shadow.rays"
 "$RAYBENCH/build/embree_ref" --trace-quality high --json "$OUT/embree-1.json" scenes/lecture/lecture.obj $SETS | tee "$OUT/embree-1.txt"
 VECTOR="--add-modules jdk.incubator.vector"
@@ -28,7 +36,7 @@ VECTOR="--add-modules jdk.incubator.vector"
 HEAP="-Xms8g -Xmx8g -XX:+AlwaysPreTouch"
 # On request, the heap on 2 MiB pages: one TLB entry where 512 pages of 4 KiB need one each
 # (stop 31: 1.03-1.29x in interleaved pairs with Embree, docs/benchmarks.md).
-if [ "${RAYO_HUGE_PAGES:-off}" = on ]; then
+if [ "${RAYO_HUGE_PAGES:-off}" = on ] || [ "${HUGE_PAGES:-off}" = on ]; then
     HEAP="$HEAP -XX:+UseTransparentHugePages"
 fi
 # --embree: after each set's own passes, interleaved pairs with Embree (rayo.bench.EmbreePairs).
