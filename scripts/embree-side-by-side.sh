@@ -24,7 +24,7 @@ mkdir -p "$OUT"
 mvn -q -Pjmh package -DskipTests
 if [ "${HUGE_PAGES:-off}" = on ]; then
     # Inherited by every embree_ref, the ones RayBench starts for its pairs too (and by the JVMs,
-    # whose heap is not malloc's: the flag above puts it on huge pages).
+    # whose heap is not malloc's: -XX:+UseTransparentHugePages below puts it on huge pages).
     export GLIBC_TUNABLES=glibc.malloc.hugetlb=1:glibc.malloc.arena_max=1
 fi
 SETS="$OUT/rays/lecture.primary.rays $OUT/rays/lecture.random.rays $OUT/rays/lecture.shadow.rays"
@@ -35,7 +35,8 @@ VECTOR="--add-modules jdk.incubator.vector"
 # allocates its CollisionData) on incoherent rays in some runs of stop 12.
 HEAP="-Xms8g -Xmx8g -XX:+AlwaysPreTouch"
 # On request, the heap on 2 MiB pages: one TLB entry where 512 pages of 4 KiB need one each
-# (stop 31: 1.03-1.29x in interleaved pairs with Embree, docs/benchmarks.md).
+# (stop 32: rayo 1.08-1.10x on incoherent rays and shadow segments, Embree as much on its own,
+# docs/benchmarks.md).
 if [ "${RAYO_HUGE_PAGES:-off}" = on ] || [ "${HUGE_PAGES:-off}" = on ]; then
     HEAP="$HEAP -XX:+UseTransparentHugePages"
 fi
