@@ -25,7 +25,7 @@ mvn -q -Pjmh package -DskipTests
 if [ "${HUGE_PAGES:-off}" = on ]; then
     # Inherited by every embree_ref, the ones RayBench starts for its pairs too (and by the JVMs,
     # whose heap is not malloc's: -XX:+UseTransparentHugePages below puts it on huge pages).
-    export GLIBC_TUNABLES=glibc.malloc.hugetlb=1:glibc.malloc.arena_max=1
+    export GLIBC_TUNABLES=${GLIBC_TUNABLES:+$GLIBC_TUNABLES:}glibc.malloc.hugetlb=1:glibc.malloc.arena_max=1
 fi
 SETS="$OUT/rays/lecture.primary.rays $OUT/rays/lecture.random.rays $OUT/rays/lecture.shadow.rays"
 "$RAYBENCH/build/embree_ref" --trace-quality high --json "$OUT/embree-1.json" scenes/lecture/lecture.obj $SETS | tee "$OUT/embree-1.txt"

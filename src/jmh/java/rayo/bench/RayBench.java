@@ -1,6 +1,7 @@
 package rayo.bench;
 
 import java.io.IOException;
+import java.lang.management.ManagementFactory;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.channels.FileChannel;
@@ -97,8 +98,7 @@ public final class RayBench {
                 files.get(0), scene.getObjectCount(), scene.getTriangleCount(), (System.nanoTime() - t0) / 1e6,
                 System.getProperty("java.version"));
         // The JVM's flags (the heap's size and pages change the rates; stop 31's huge pages).
-        System.out.println("jvm: " + String.join(" ",
-                java.lang.management.ManagementFactory.getRuntimeMXBean().getInputArguments()));
+        System.out.println("jvm: " + String.join(" ", ManagementFactory.getRuntimeMXBean().getInputArguments()));
         System.out.println("walk: " + rayo.geometry.Acceleration.describe()
                 + (scene.copiesCornersIntoLeaves() ? "; corners copied into the leaves" : ""));
         for (String file : files.subList(1, files.size())) {
