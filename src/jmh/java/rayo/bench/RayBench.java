@@ -14,7 +14,10 @@ import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicLong;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
 import rayo.geometry.CollisionData;
+import rayo.geometry.RayBatch;
 import rayo.geometry.Ray;
 import rayo.math.Vector3;
 import rayo.scene.Scene;
@@ -27,7 +30,7 @@ import rayo.scene.Scene;
  *
  * <pre>
  * java -cp target/benchmarks.jar rayo.bench.RayBench [--reps N] [--warmup N] [--threads N] [--pairs N]
- *      [--result-dir DIR] [--query intersect|hitDistance|intersects] [--cost] [--copy-corners]
+ *      [--result-dir DIR] [--query intersect|hitDistance|intersects|batch] [--cost] [--copy-corners]
  *      [--embree PATH/embree_ref [--embree-pairs N]] SCENE.obj RAYS.rays...
  * </pre>
  *
@@ -35,7 +38,11 @@ import rayo.scene.Scene;
  * leaves ({@link rayo.scene.Scene.Builder#copyCornersIntoLeaves}).
  *
  * For each ray file it times {@code intersect} (the full {@link CollisionData}),
- * {@code hitDistance} and {@code intersects} (any hit), on one thread and on
+ * {@code hitDistance}, {@code intersects} (any hit) and {@code batch} (closest hits through
+ * {@link Scene#intersect(RayBatch)}, {@value #BATCH_SIZE} rays a batch; a camera set that
+ * raybench's {@code *.rays.json} beside it describes as an image is taken in tiles of 8 × 8
+ * pixels, as a renderer would trace it, and its batch answers are checked against the single
+ * rays'), on one thread and on
  * {@code --threads} threads (each takes the next 1024 rays from a shared counter until none are
  * left, as {@code embree_ref} splits the work; until stop 26 thread {@code k} took every k-th
  * block of 256, which left a pass waiting on whichever core the host ran slower), then the speed-up
@@ -52,6 +59,8 @@ public final class RayBench {
 
     /** The rays a thread takes at a time from the shared counter: {@code embree_ref}'s {@code kChunk}. */
     static final int CHUNK = 1024;
+    /** The rays of one batch of the batch query: a tile of 8 × 8 pixels (the library's packet size). */
+    static final int BATCH_SIZE = 64;
 
     private RayBench() {
     }
@@ -106,6 +115,11 @@ public final class RayBench {
             Ray[] rays = readRays(path);
             String name = path.getFileName().toString().replaceFirst("\\.rays$", "");
             System.out.printf(Locale.ROOT, "rays %s: %d%n", path.getFileName(), rays.length);
+            Ray[] tiled = inTiles(path, rays);
+            if (tiled != rays) {
+                System.out.printf(Locale.ROOT, "  batch query: the rays in tiles of 8 x 8 pixels of %s%n",
+                        Arrays.toString(imageOf(path)));
+            }
             if (costOnly) {
                 long work = 0, anyHit = 0;
                 for (Ray ray : rays) {
@@ -123,17 +137,22 @@ public final class RayBench {
                 if (only != null && !only.equals(query.label)) {
                     continue;
                 }
-                double one = rate(scene, rays, query, 1, warmup, reps);
+                Ray[] cast = query == Query.BATCH ? tiled : rays;
+                double one = rate(scene, cast, query, 1, warmup, reps);
                 double cpu = lastCpuRate;
-                double two = rate(scene, rays, query, threads, Math.max(1, warmup / 2), reps);
-                double[] paired = pairedScaling(scene, rays, query, threads, pairs);
+                double two = rate(scene, cast, query, threads, Math.max(1, warmup / 2), reps);
+                double[] paired = pairedScaling(scene, cast, query, threads, pairs);
                 System.out.printf(Locale.ROOT, "  %-12s 1T %6.2f Mrays/s (CPU time %6.2f) | %dT %6.2f Mrays/s (%.2fx)"
                         + " | paired %.2fx (%.2f .. %.2f)%n", query.label, one / 1e6, cpu / 1e6, threads, two / 1e6,
                         two / one, paired[0], paired[1], paired[2]);
+                if (query == Query.BATCH) {
+                    System.out.println("  batch answers against single rays: " + batchDifferences(scene, tiled)
+                            + " rays differ");
+                }
             }
             if (embree != null) {
                 EmbreePairs.run(embree, Path.of(files.get(0)), path, embreePairs,
-                        query -> rate(scene, rays, query, 1, 1, 1));
+                        query -> rate(scene, query == Query.BATCH ? tiled : rays, query, 1, 1, 1));
             }
             if (only != null) {
                 continue;
@@ -176,7 +195,7 @@ public final class RayBench {
     }
 
     enum Query {
-        INTERSECT("intersect"), HIT_DISTANCE("hitDistance"), INTERSECTS("intersects");
+        INTERSECT("intersect"), HIT_DISTANCE("hitDistance"), INTERSECTS("intersects"), BATCH("batch");
 
         final String label;
 
@@ -191,7 +210,8 @@ public final class RayBench {
                     return query;
                 }
             }
-            throw new IllegalArgumentException("the query must be intersect, hitDistance or intersects, not " + label);
+            throw new IllegalArgumentException("the query must be intersect, hitDistance, intersects or batch, not "
+                    + label);
         }
     }
 
@@ -289,9 +309,27 @@ public final class RayBench {
         return sum;
     }
 
-    /** Casts rays {@code start .. end − 1}; returns a checksum so nothing is dead code. */
+    /**
+     * Casts rays {@code start .. end − 1}; returns a checksum so nothing is dead code. The batch
+     * query hands them to {@link Scene#intersect(RayBatch)} {@value #BATCH_SIZE} at a time, as a
+     * renderer would hand it a tile, filling the batch inside the timing.
+     */
     static long cast(Scene scene, Ray[] rays, Query query, int start, int end) {
         long sum = 0;
+        if (query == Query.BATCH) {
+            RayBatch batch = new RayBatch(BATCH_SIZE);
+            for (int from = start; from < end; from += BATCH_SIZE) {
+                batch.clear();
+                for (int i = from, last = Math.min(end, from + BATCH_SIZE); i < last; i++) {
+                    batch.add(rays[i]);
+                }
+                scene.intersect(batch);
+                for (int i = 0; i < batch.size(); i++) {
+                    sum += batch.getTriangleIndex(i);
+                }
+            }
+            return sum;
+        }
         for (int i = start; i < end; i++) {
             switch (query) {
                 case INTERSECT -> {
@@ -300,9 +338,83 @@ public final class RayBench {
                 }
                 case HIT_DISTANCE -> sum += Double.doubleToRawLongBits(scene.hitDistance(rays[i]));
                 case INTERSECTS -> sum += scene.intersects(rays[i]) ? 1 : 0;
+                default -> throw new AssertionError(query);
             }
         }
         return sum;
+    }
+
+    /**
+     * The rays that {@code *.rays.json} beside {@code path} (raybench's description of its sets)
+     * names as its camera set, row-major {@code width × height}: in tiles of 8 × 8 pixels, left
+     * to right and top to bottom (a tile at the image's edge is cut short), made anew in that
+     * order, as a renderer that traces tiles makes its rays, so that they lie in memory in the
+     * order they are cast; otherwise {@code rays} itself.
+     */
+    static Ray[] inTiles(Path path, Ray[] rays) throws IOException {
+        int[] image = imageOf(path);
+        if (image == null || (long) image[0] * image[1] != rays.length) {
+            return rays;
+        }
+        int width = image[0], height = image[1], k = 0;
+        Ray[] tiled = new Ray[rays.length];
+        for (int ty = 0; ty < height; ty += 8) {
+            for (int tx = 0; tx < width; tx += 8) {
+                for (int y = ty; y < Math.min(height, ty + 8); y++) {
+                    for (int x = tx; x < Math.min(width, tx + 8); x++) {
+                        Ray ray = rays[y * width + x];
+                        tiled[k++] = new Ray(ray.getPosition(), ray.getDirection(), ray.getMaxDistance());
+                    }
+                }
+            }
+        }
+        return tiled;
+    }
+
+    /** The {@code {width, height}} of the camera set that a {@code *.rays.json} beside {@code path} names as {@code path}'s, or null. */
+    static int[] imageOf(Path path) throws IOException {
+        Path dir = path.toAbsolutePath().getParent();
+        try (var listing = Files.newDirectoryStream(dir, "*.rays.json")) {
+            for (Path json : listing) {
+                JsonNode primary = new ObjectMapper().readTree(json.toFile()).path("primary");
+                if (primary.path("file").asText("").equals(path.getFileName().toString())
+                        && primary.path("width").isInt() && primary.path("height").isInt()) {
+                    return new int[] {primary.get("width").asInt(), primary.get("height").asInt()};
+                }
+            }
+        }
+        return null;
+    }
+
+    /**
+     * How many of {@code rays}' batch answers ({@link Scene#intersect(RayBatch)}, {@value #BATCH_SIZE}
+     * a batch) differ from the single rays' ({@link Scene#intersect(Ray)}) in {@code t}, object,
+     * triangle or barycentrics.
+     */
+    static long batchDifferences(Scene scene, Ray[] rays) {
+        RayBatch batch = new RayBatch(BATCH_SIZE);
+        long differ = 0;
+        for (int from = 0; from < rays.length; from += BATCH_SIZE) {
+            batch.clear();
+            for (int i = from; i < Math.min(rays.length, from + BATCH_SIZE); i++) {
+                batch.add(rays[i]);
+            }
+            scene.intersect(batch);
+            for (int i = 0; i < batch.size(); i++) {
+                CollisionData single = scene.intersect(rays[from + i]);
+                boolean same = single.isHit() == batch.isHit(i);
+                if (same && single.isHit()) {
+                    CollisionData batched = scene.collisionData(batch, i);
+                    same = Double.compare(single.getT(), batch.getT(i)) == 0
+                            && single.getObjectIndex() == batch.getObjectIndex(i)
+                            && single.getTriangleIndex() == batch.getTriangleIndex(i)
+                            && single.getPoint().equals(batched.getPoint())
+                            && single.getNormal().equals(batched.getNormal());
+                }
+                differ += same ? 0 : 1;
+            }
+        }
+        return differ;
     }
 
     /** raybench's rays: 7 little-endian doubles per ray, {@code ox oy oz dx dy dz tmax}. */

@@ -6,6 +6,7 @@ import java.util.Objects;
 import rayo.geometry.accel.TraversalStack;
 import rayo.geometry.accel.BinaryBvh;
 import rayo.geometry.accel.BvhBuilder;
+import rayo.geometry.accel.RayPacket;
 import rayo.geometry.accel.TriangleBvh;
 
 /**
@@ -218,19 +219,101 @@ public final class Aggregate {
      */
     public void intersect(RayBatch batch) {
         TraversalStack stacks = TraversalStack.get();
-        for (int i = 0, n = batch.size(); i < n; i++) {
-            double t = traverse(batch.ox[i], batch.oy[i], batch.oz[i], batch.dx[i], batch.dy[i], batch.dz[i],
-                    batch.ix[i], batch.iy[i], batch.iz[i], batch.maxDistance[i], false, null, stacks);
-            if (t == Double.POSITIVE_INFINITY) {
-                batch.setMiss(i);
+        for (int from = 0, n = batch.size(); from < n; from += RayPacket.SIZE) {
+            int count = Math.min(RayPacket.SIZE, n - from);
+            if (walkPacket(batch, from, count, false, stacks)) {
+                RayPacket packet = stacks.packet();
+                for (int r = 0; r < count; r++) {
+                    int i = from + r;
+                    double meshT = packet.t[r];
+                    int meshWinner = meshT == Double.POSITIVE_INFINITY ? -1 : meshObjects[packet.part[r]];
+                    double t = meshWinner >= 0 ? afterMeshes(batch, i, meshT, meshWinner, false, stacks)
+                            : afterMeshes(batch, i, packet.limit[r], packet.limitObject[r], false, stacks);
+                    if (t == Double.POSITIVE_INFINITY) {
+                        batch.setMiss(i);
+                    } else if (meshWinner >= 0 && stacks.hitObject == meshWinner) {
+                        batch.setHit(i, t, meshWinner, packet.triangle[r], packet.b1[r], packet.b2[r]);
+                    } else {
+                        record(batch, i, t, stacks);
+                    }
+                }
                 continue;
             }
-            int winner = stacks.hitObject;
-            if (primitives[winner] instanceof Mesh mesh && mesh.recordedHit(stacks, t)) {
-                batch.setHit(i, t, winner, stacks.hitTriangle, stacks.hitBary[0], stacks.hitBary[1]);
-            } else {
-                batch.setHit(i, t, winner, -1, 0, 0);
+            for (int i = from; i < from + count; i++) {
+                double t = traverse(batch.ox[i], batch.oy[i], batch.oz[i], batch.dx[i], batch.dy[i], batch.dz[i],
+                        batch.ix[i], batch.iy[i], batch.iz[i], batch.maxDistance[i], false, null, stacks);
+                if (t == Double.POSITIVE_INFINITY) {
+                    batch.setMiss(i);
+                } else {
+                    record(batch, i, t, stacks);
+                }
             }
+        }
+    }
+
+    /** Writes the hit at {@code t} of the winner in {@code stacks} as ray {@code i}'s answer, with its triangle when a mesh left its record. */
+    private void record(RayBatch batch, int i, double t, TraversalStack stacks) {
+        int winner = stacks.hitObject;
+        if (primitives[winner] instanceof Mesh mesh && mesh.recordedHit(stacks, t)) {
+            batch.setHit(i, t, winner, stacks.hitTriangle, stacks.hitBary[0], stacks.hitBary[1]);
+        } else {
+            batch.setHit(i, t, winner, -1, 0, 0);
+        }
+    }
+
+    /**
+     * Whether rays {@code from .. from + count − 1} of {@code batch} were walked through the one
+     * tree over the meshes as one packet ({@link TriangleBvh#walkPacket}: their answers from it
+     * are in {@code stacks.packet()}). First, as {@link #walk} does, each ray is tested against
+     * the unbounded primitives, one by one: the packet's rays are then bounded by what those hit
+     * ({@link RayPacket#limit}, the object in {@link RayPacket#limitObject}, −1 for none; an any-hit
+     * ray that one blocks is blocked, with limit 0). Not inside another query (a primitive of
+     * one's own that asks a scene).
+     */
+    private boolean walkPacket(RayBatch batch, int from, int count, boolean anyHit, TraversalStack stacks) {
+        if (meshes == null || !meshes.takesPackets() || stacks.objectsInUse) {
+            return false;
+        }
+        RayPacket packet = stacks.packet();
+        for (int r = 0; r < count; r++) {
+            int i = from + r, object = -1;
+            double best = batch.maxDistance[i];
+            for (int u : unbounded) {
+                double t = primitives[u].hitDistance(batch.ox[i], batch.oy[i], batch.oz[i], batch.dx[i], batch.dy[i],
+                        batch.dz[i], best);
+                if (t != Double.POSITIVE_INFINITY) {
+                    best = anyHit ? 0 : t;
+                    object = u;
+                    if (anyHit) {
+                        break;
+                    }
+                }
+            }
+            packet.limit[r] = best;
+            packet.limitObject[r] = object;
+        }
+        return meshes.walkPacket(batch.ox, batch.oy, batch.oz, batch.dx, batch.dy, batch.dz, batch.ix, batch.iy,
+                batch.iz, from, count, anyHit, packet);
+    }
+
+    /**
+     * The rest of {@link #walk} for ray {@code i} of {@code batch} after the one tree over the
+     * meshes gave {@code best} (its hit, or the ray's maximum distance) and {@code bestIndex}
+     * (the object hit, or −1): the tree over the other objects.
+     */
+    private double afterMeshes(RayBatch batch, int i, double best, int bestIndex, boolean anyHit,
+            TraversalStack stacks) {
+        if (bvh == null) {
+            stacks.hitObject = bestIndex;
+            return bestIndex < 0 ? Double.POSITIVE_INFINITY : best;
+        }
+        stacks.objectsInUse = true;
+        try {
+            return objects(batch.ox[i], batch.oy[i], batch.oz[i], batch.dx[i], batch.dy[i], batch.dz[i], batch.ix[i],
+                    batch.iy[i], batch.iz[i], best, bestIndex, anyHit, null, stacks.objects, stacks.objectEntries,
+                    stacks);
+        } finally {
+            stacks.objectsInUse = false;
         }
     }
 
@@ -246,12 +329,29 @@ public final class Aggregate {
      */
     public void intersects(RayBatch batch) {
         TraversalStack stacks = TraversalStack.get();
-        for (int i = 0, n = batch.size(); i < n; i++) {
-            if (traverse(batch.ox[i], batch.oy[i], batch.oz[i], batch.dx[i], batch.dy[i], batch.dz[i], batch.ix[i],
-                    batch.iy[i], batch.iz[i], batch.maxDistance[i], true, null, stacks) == Double.POSITIVE_INFINITY) {
-                batch.setMiss(i);
-            } else {
-                batch.setOccluded(i);
+        for (int from = 0, n = batch.size(); from < n; from += RayPacket.SIZE) {
+            int count = Math.min(RayPacket.SIZE, n - from);
+            if (walkPacket(batch, from, count, true, stacks)) {
+                RayPacket packet = stacks.packet();
+                for (int r = 0; r < count; r++) {
+                    int i = from + r;
+                    if (packet.limitObject[r] >= 0 || packet.t[r] != Double.POSITIVE_INFINITY
+                            || afterMeshes(batch, i, batch.maxDistance[i], -1, true, stacks) != Double.POSITIVE_INFINITY) {
+                        batch.setOccluded(i);
+                    } else {
+                        batch.setMiss(i);
+                    }
+                }
+                continue;
+            }
+            for (int i = from; i < from + count; i++) {
+                if (traverse(batch.ox[i], batch.oy[i], batch.oz[i], batch.dx[i], batch.dy[i], batch.dz[i],
+                        batch.ix[i], batch.iy[i], batch.iz[i], batch.maxDistance[i], true, null, stacks)
+                        == Double.POSITIVE_INFINITY) {
+                    batch.setMiss(i);
+                } else {
+                    batch.setOccluded(i);
+                }
             }
         }
     }
@@ -399,6 +499,18 @@ public final class Aggregate {
                 bestIndex = meshObjects[stacks.hitPart];
             }
         }
+        return objects(ox, oy, oz, dx, dy, dz, ix, iy, iz, best, bestIndex, anyHit, cost, stack, entries, stacks);
+    }
+
+    /**
+     * The end of {@link #walk}: the tree over the objects that are not in the one tree over the
+     * meshes, searched for a hit nearer than {@code best} (any hit: any hit before it), where
+     * {@code bestIndex} is the object hit so far or −1; leaves the winner in
+     * {@code stacks.hitObject}.
+     */
+    private double objects(double ox, double oy, double oz, double dx, double dy, double dz, double ix, double iy,
+            double iz, double best, int bestIndex, boolean anyHit, int[] cost, int[] stack, double[] entries,
+            TraversalStack stacks) {
         BinaryBvh tree = bvh;
         if (tree != null) {
             int negative = BinaryBvh.negativeMask(ix, iy, iz);

@@ -11,9 +11,10 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 
 /**
- * Architecture: {@code jdk.incubator.vector} is optional, so exactly one class may name it,
- * {@code rayo.geometry.accel.VectorWalk}, which is loaded only after the start-up check found
- * the module. A second class naming it (an import or a qualified name) would fail to load, or
+ * Architecture: {@code jdk.incubator.vector} is optional, so only the two vector walks may name
+ * it, {@code rayo.geometry.accel.VectorWalk} and {@code rayo.geometry.accel.PacketWalk}, which
+ * are loaded only after the start-up check found the module (they walk only the trees built
+ * when it did). Another class naming it (an import or a qualified name) would fail to load, or
  * load the module's classes, on a JVM started without {@code --add-modules}.
  */
 class VectorModuleConfinementTest {
@@ -22,13 +23,14 @@ class VectorModuleConfinementTest {
     private static final Pattern VECTOR_API = Pattern.compile("\\bjdk\\s*\\.\\s*incubator\\s*\\.\\s*vector\\s*\\.\\s*[A-Z]");
 
     @Test
-    void onlyVectorWalkNamesTheIncubatorModulesClasses() throws IOException {
+    void onlyTheVectorWalksNameTheIncubatorModulesClasses() throws IOException {
         List<Path> naming;
         try (Stream<Path> files = Files.walk(SOURCES)) {
             naming = files.filter(p -> p.toString().endsWith(".java")).filter(VectorModuleConfinementTest::namesVectorApi)
-                    .toList();
+                    .sorted().toList();
         }
-        assertEquals(List.of(SOURCES.resolve(Path.of("rayo", "geometry", "accel", "VectorWalk.java"))), naming);
+        Path accel = SOURCES.resolve(Path.of("rayo", "geometry", "accel"));
+        assertEquals(List.of(accel.resolve("PacketWalk.java"), accel.resolve("VectorWalk.java")), naming);
     }
 
     private static boolean namesVectorApi(Path file) {

@@ -12,6 +12,11 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.junit.jupiter.api.Test;
 import rayo.geometry.CollisionData;
+import rayo.geometry.Mesh;
+import rayo.geometry.Plane;
+import rayo.geometry.Sphere;
+import rayo.io.ObjReader;
+import rayo.math.Transform;
 import rayo.geometry.Ray;
 import rayo.geometry.RayBatch;
 import rayo.math.Vector3;
@@ -69,6 +74,57 @@ class RayBatchTest {
             }
         }
         assertTrue(hits > width * height / 4, "the views must hit often enough to test something: " + hits);
+    }
+
+    /**
+     * A scene whose meshes placed as they are go through the packet walk when a batch holds a
+     * camera's tile (64 rays of one octant from one eye), with a plane before the tree and a
+     * sphere and an instanced mesh after it: every answer equals the single ray's, closest and
+     * any hit.
+     */
+    @Test
+    void tilesThroughThePacketWalkAnswerAsSingleRaysDo() throws IOException {
+        Mesh knot = ObjReader.read(Path.of("scenes", "meshes", "knot.obj")).objects().get(0).mesh();
+        Scene scene = Scene.builder().add(new Plane(Vector3.UNIT_Z, Transform.translation(new Vector3(0, 0, -1.2))))
+                .add(knot).add(new Sphere(0.6, Transform.translation(new Vector3(1.5, -1, 0.4))))
+                .add(knot.withTransform(Transform.translation(new Vector3(-2.5, 1, 0.3)))).build();
+        Camera camera = new Camera(new Vector3(0.7, -7, 3.5), new Vector3(0, 0, 0), Vector3.UNIT_Z, Math.toRadians(40));
+        int width = 64, height = 48, hits = 0, triangles = 0;
+        RayBatch batch = new RayBatch(64);
+        for (int ty = 0; ty < height; ty += 8) {
+            for (int tx = 0; tx < width; tx += 8) {
+                batch.clear();
+                for (int y = ty; y < ty + 8; y++) {
+                    for (int x = tx; x < tx + 8; x++) {
+                        batch.add(camera.ray(x + 0.5, y + 0.5, width, height));
+                    }
+                }
+                scene.intersect(batch);
+                for (int i = 0; i < batch.size(); i++) {
+                    Ray ray = batch.getRay(i);
+                    CollisionData single = scene.intersect(ray);
+                    assertEquals(single.isHit(), batch.isHit(i), "tile " + tx + ", " + ty + ", ray " + i);
+                    assertEquals(scene.hitDistance(ray), batch.getT(i));
+                    if (single.isHit()) {
+                        hits++;
+                        assertEquals(single.getObjectIndex(), batch.getObjectIndex(i));
+                        assertSame(single, scene.collisionData(batch, i));
+                        if (single.hasBarycentrics()) {
+                            triangles++;
+                            assertEquals(single.getTriangleIndex(), batch.getTriangleIndex(i));
+                            assertEquals(single.getB1(), batch.getB1(i));
+                            assertEquals(single.getB2(), batch.getB2(i));
+                        }
+                    }
+                }
+                scene.intersects(batch);
+                for (int i = 0; i < batch.size(); i++) {
+                    assertEquals(scene.intersects(batch.getRay(i)), batch.isHit(i), "any hit, ray " + i);
+                }
+            }
+        }
+        assertTrue(hits > width * height / 2, "the view must hit often enough to test something: " + hits);
+        assertTrue(triangles > width * height / 8, "and the meshes often enough: " + triangles);
     }
 
     @Test

@@ -72,7 +72,16 @@ public final class TraversalStack {
     /** Scratch: the barycentrics of the last triangle a closest-hit walk found hit (the winner's are kept). */
     public final double[] foundBary = new double[2];
 
+    /** The packet walks' scratch, made on this thread's first packet ({@link #packet()}). */
+    private RayPacket packet;
+
     private TraversalStack() {
+    }
+
+    /** This thread's packet scratch ({@link TriangleBvh#walkPacket}), made on first use: single rays never pay for it. */
+    public RayPacket packet() {
+        RayPacket p = packet;
+        return p != null ? p : (packet = new RayPacket());
     }
 
     /** This thread's stacks. */

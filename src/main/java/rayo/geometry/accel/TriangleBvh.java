@@ -464,6 +464,57 @@ public final class TriangleBvh {
     }
 
     /**
+     * Whether {@link #walkPacket} can take rays at all: whether the tree is 8 wide with float
+     * boxes ({@link VectorSupport#FLOAT_BOXES}).
+     */
+    public boolean takesPackets() {
+        return wide != null && wide.floatBoxes;
+    }
+
+    /**
+     * The closest hits ({@code anyHit}: whether any) of rays {@code from .. from + n − 1} of the
+     * arrays given (origins, directions, inverse directions {@code 1/d}), ray {@code from + r}
+     * bounded by {@code packet.limit[r]} (which the caller sets), walked through the tree
+     * together when they can be ({@link PacketWalk}): the answers are left in {@code packet}
+     * ({@link RayPacket#t} and the rest, slot {@code r} for ray {@code from + r}) and equal those
+     * of {@link #walk} ray by ray, bit for bit. Returns false, with nothing walked, when the
+     * packet walk does not take these rays; then the caller walks them one by one. It takes them
+     * when {@link #takesPackets}, {@code 1 ≤ n ≤ }{@value RayPacket#SIZE}, and every ray is
+     * taken by the float test as it is ({@link FloatBoxes#AS_IS}), with no direction component
+     * taken as zero, and has the same signs of its direction's components as the first: the
+     * rays of a camera's tile, or of any bundle that leaves one region in one octant.
+     */
+    public boolean walkPacket(double[] ox, double[] oy, double[] oz, double[] dx, double[] dy, double[] dz,
+            double[] ix, double[] iy, double[] iz, int from, int n, boolean anyHit, RayPacket packet) {
+        WideBvh bvh = wide;
+        if (!takesPackets() || n < 1 || n > RayPacket.SIZE) {
+            return false;
+        }
+        double extent = bvh.floatExtent;
+        int signs = packet.setUp(0, ox[from], oy[from], oz[from], dx[from], dy[from], dz[from], ix[from], iy[from],
+                iz[from], packet.limit[0], extent);
+        if (signs < 0) {
+            return false;
+        }
+        for (int r = 1; r < n; r++) {
+            int i = from + r;
+            if (packet.setUp(r, ox[i], oy[i], oz[i], dx[i], dy[i], dz[i], ix[i], iy[i], iz[i], packet.limit[r], extent)
+                    != signs) {
+                return false;
+            }
+        }
+        packet.bound(n);
+        PacketWalk.walk(bvh, corners, packed, positions, triangles, shift, packet, n, anyHit);
+        for (int r = 0; r < n; r++) {
+            int e = packet.bestEntry[r];
+            packet.t[r] = e < 0 ? Double.POSITIVE_INFINITY : packet.best[r];
+            packet.part[r] = e < 0 ? -1 : e >>> shift;
+            packet.triangle[r] = e < 0 ? -1 : e & mask;
+        }
+        return true;
+    }
+
+    /**
      * Whether a hit at {@code t ≤ best} (the kernel admits {@code t = best}) of leaf entry
      * {@code entry} ({@code part << shift | triangle}) replaces the best so far: when nearer,
      * or at the same {@code t} when its entry is less. Among hits at equal {@code t} (a ray

@@ -1,0 +1,178 @@
+package rayo.geometry.accel;
+
+import java.util.Arrays;
+
+/**
+ * Up to {@value #SIZE} rays walked through a {@link TriangleBvh} together
+ * ({@link TriangleBvh#walkPacket}), with their answers: one thread's reusable scratch
+ * ({@link TraversalStack#packet()}), allocated once, so a packet walk allocates nothing.
+ *
+ * <p>Each ray is held as both walks of the tree need it: for its own box tests, the float
+ * origin {@code ô} and inverse direction {@code î} of {@link FloatBoxes#setUp} and its float
+ * cull; for its triangle tests, its watertight frame ({@link Watertight}: the permuted axes,
+ * the origin along them, the shear); and its best hit so far. The rays' slots beyond the
+ * packet's size, up to the next multiple of 8 (a vector of floats), are padded with rays that
+ * enter nothing (cull {@code −∞}).
+ */
+public final class RayPacket {
+
+    /** The most rays of one packet. */
+    public static final int SIZE = 64;
+
+    /** The float origin and inverse direction of each ray's box tests. */
+    final float[] ox = new float[SIZE], oy = new float[SIZE], oz = new float[SIZE];
+    final float[] ix = new float[SIZE], iy = new float[SIZE], iz = new float[SIZE];
+    /** Each ray's float cull: {@link FloatBoxes#cull(double)} of its best so far; {@code −∞} once it needs nothing more. */
+    final float[] cull = new float[SIZE];
+    /** Each ray's watertight frame. */
+    final int[] kx = new int[SIZE], ky = new int[SIZE], kz = new int[SIZE];
+    final double[] okx = new double[SIZE], oky = new double[SIZE], okz = new double[SIZE];
+    final double[] sx = new double[SIZE], sy = new double[SIZE], sz = new double[SIZE];
+    /** Each ray's best {@code t} so far (its maximum distance at first) and the leaf entry hit there, or −1. */
+    final double[] best = new double[SIZE];
+    final int[] bestEntry = new int[SIZE];
+    /** Scratch: the rays' entries into one leaf's box ({@code +∞}: not entered). */
+    final float[] lanes = new float[SIZE];
+    /** Scratch: one node's children's entries ({@code +∞}: not entered). */
+    final float[] childLanes = new float[WideBvh.MAX_WIDTH];
+    /** The packet's pending nodes, their least entries over the packet, and where their boxes are in the tree's nodes. */
+    final int[] stack = new int[TraversalStack.WIDE_SIZE];
+    final float[] entries = new float[TraversalStack.WIDE_SIZE];
+    final int[] boxes = new int[TraversalStack.WIDE_SIZE];
+    /**
+     * The packet's bounds, per axis: the least float origin (x, y, z), the largest, the least
+     * float inverse direction, the largest.
+     */
+    final float[] range = new float[12];
+    /**
+     * Where in {@link #range} each axis's near face takes its origin bound (the largest origin
+     * for a positive direction, the least for a negative one), and where its far face does.
+     */
+    final int[] nearOrigin = new int[3], farOrigin = new int[3];
+    /** The rays of the packet. */
+    int size;
+    /** The rays of the packet still walking: an any-hit ray stops at its first hit. */
+    int active;
+    /** The rays whose cull is {@code +∞} (no hit yet, no maximum distance): while there is one, so is the packet's. */
+    int unbounded;
+    /** Scratch: one leaf's triangles (at most 15), as the walk reads them: leaf entry, vertex array, corner offsets. */
+    final int[] leafEntry = new int[15];
+    final double[][] leafVertices = new double[15][];
+    final int[] leafCorners = new int[45];
+    /** Scratch: which of a quad's four rays one triangle's edge functions rule out (1) or not (0). */
+    final double[] quadLanes = new double[4];
+    /** Scratch for the kernel's barycentrics. */
+    final double[] found = new double[2];
+
+    /**
+     * The caller's input, per ray: the largest {@code t} a hit may have (its maximum distance,
+     * or a hit already found before the tree), and a record of its own (the object that hit, say).
+     */
+    public final double[] limit = new double[SIZE];
+    public final int[] limitObject = new int[SIZE];
+
+    /** The answers, per ray: {@code t} ({@code +∞} for a miss), the part and triangle hit, the barycentrics {@code b₁, b₂}. */
+    public final double[] t = new double[SIZE];
+    public final int[] part = new int[SIZE];
+    public final int[] triangle = new int[SIZE];
+    public final double[] b1 = new double[SIZE];
+    public final double[] b2 = new double[SIZE];
+
+    RayPacket() {
+    }
+
+    /**
+     * Sets up slot {@code r} for the ray {@code o + t·d} ({@code i = 1/d}, maximum distance
+     * {@code tMax}) of a tree whose float boxes take origins within {@code ±4X} for
+     * {@code X = extent}: returns the signs of its float inverse direction's components as three
+     * bits (x, y, z; set for negative), or −1 when the packet walk cannot take it (the float test
+     * would not take it as it is, or would take a component as zero).
+     */
+    int setUp(int r, double ox, double oy, double oz, double dx, double dy, double dz, double ix, double iy,
+            double iz, double tMax, double extent) {
+        double dMax = Math.max(Math.abs(dx), Math.max(Math.abs(dy), Math.abs(dz)));
+        float fx = FloatBoxes.inverse(dx, ix, dMax), fy = FloatBoxes.inverse(dy, iy, dMax);
+        float fz = FloatBoxes.inverse(dz, iz, dMax);
+        // (Float.isFinite is false for NaN too: a ray the float test cannot take.)
+        if (!Float.isFinite(fx) || !Float.isFinite(fy) || !Float.isFinite(fz)
+                || !FloatBoxes.originTaken(ox, oy, oz, extent)) {
+            return -1;
+        }
+        this.ox[r] = (float) ox;
+        this.oy[r] = (float) oy;
+        this.oz[r] = (float) oz;
+        this.ix[r] = fx;
+        this.iy[r] = fy;
+        this.iz[r] = fz;
+        // The watertight frame, as Watertight.intersect sets it up for a plain ray.
+        switch (Watertight.axisZ(dx, dy, dz)) {
+            case 0 -> frame(r, 1, 2, 0, oy, oz, ox, dy, dz, dx);
+            case 1 -> frame(r, 2, 0, 1, oz, ox, oy, dz, dx, dy);
+            default -> frame(r, 0, 1, 2, ox, oy, oz, dx, dy, dz);
+        }
+        best[r] = tMax;
+        bestEntry[r] = -1;
+        cull[r] = FloatBoxes.cull(tMax);
+        return (fx < 0 ? 1 : 0) | (fy < 0 ? 2 : 0) | (fz < 0 ? 4 : 0);
+    }
+
+    /** Slot {@code r}'s watertight frame: the permuted axes, the origin and the direction along them. */
+    private void frame(int r, int kx, int ky, int kz, double okx, double oky, double okz, double dkx, double dky,
+            double dkz) {
+        double s = 1 / dkz;
+        this.kx[r] = kx;
+        this.ky[r] = ky;
+        this.kz[r] = kz;
+        this.okx[r] = okx;
+        this.oky[r] = oky;
+        this.okz[r] = okz;
+        sx[r] = -dkx * s;
+        sy[r] = -dky * s;
+        sz[r] = s;
+    }
+
+    /** Sets {@link #range} to the bounds of rays {@code 0 .. n − 1}, and pads the slots after them ({@link #pad}). */
+    void bound(int n) {
+        size = n;
+        bounds(ox, n, 0);
+        bounds(oy, n, 1);
+        bounds(oz, n, 2);
+        bounds(ix, n, 6);
+        bounds(iy, n, 7);
+        bounds(iz, n, 8);
+        faces(0, ix[0] > 0);
+        faces(1, iy[0] > 0);
+        faces(2, iz[0] > 0);
+        pad(n);
+    }
+
+    /** {@link #nearOrigin} and {@link #farOrigin} of axis {@code a}, whose direction components are positive or not. */
+    private void faces(int a, boolean positive) {
+        nearOrigin[a] = positive ? 3 + a : a;
+        farOrigin[a] = positive ? a : 3 + a;
+    }
+
+    /** {@code range[at]} the least of {@code values[0 .. n − 1]}, {@code range[at + 3]} the largest (plain comparisons: no NaN here). */
+    private void bounds(float[] values, int n, int at) {
+        float least = values[0], largest = values[0];
+        for (int r = 1; r < n; r++) {
+            float v = values[r];
+            least = v < least ? v : least;
+            largest = v > largest ? v : largest;
+        }
+        range[at] = least;
+        range[at + 3] = largest;
+    }
+
+    /** Pads slots {@code n} to the next multiple of 8 with rays that enter no box. */
+    private void pad(int n) {
+        int end = Math.min(SIZE, (n + 7) & ~7);
+        Arrays.fill(ox, n, end, 0f);
+        Arrays.fill(oy, n, end, 0f);
+        Arrays.fill(oz, n, end, 0f);
+        Arrays.fill(ix, n, end, 1f);
+        Arrays.fill(iy, n, end, 1f);
+        Arrays.fill(iz, n, end, 1f);
+        Arrays.fill(cull, n, end, Float.NEGATIVE_INFINITY);
+    }
+}

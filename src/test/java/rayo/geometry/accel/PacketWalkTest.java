@@ -1,0 +1,308 @@
+package rayo.geometry.accel;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.SplittableRandom;
+import org.junit.jupiter.api.Test;
+import rayo.testing.Scale;
+
+/**
+ * The packet walk ({@link TriangleBvh#walkPacket}, {@link PacketWalk}) gives every ray of a
+ * packet what the single-ray walk gives it, bit for bit: the same {@code t}, part, triangle and
+ * barycentrics, and the same any-hit verdict; it takes the packets it says it takes, refuses the
+ * others, and lets no ray through a closed mesh. Run by every test execution: where the tree is
+ * not 8 wide with float boxes (no vector module, or another width), it must refuse every packet.
+ */
+class PacketWalkTest {
+
+    private static final int PACKETS = Scale.cases(120, 4000);
+
+    /** A terrain of 48 × 48 cells (two triangles each, random heights) and a second part of loose triangles above it. */
+    private static final double[][] POSITIONS = new double[2][];
+    private static final int[][] TRIANGLES = new int[2][];
+    private static final TriangleBvh TREE;
+
+    static {
+        SplittableRandom random = new SplittableRandom(33);
+        int n = 48;
+        double[] terrain = new double[3 * (n + 1) * (n + 1)];
+        for (int y = 0, v = 0; y <= n; y++) {
+            for (int x = 0; x <= n; x++, v++) {
+                terrain[3 * v] = x - n / 2.0;
+                terrain[3 * v + 1] = y - n / 2.0;
+                terrain[3 * v + 2] = random.nextDouble(-0.8, 0.8);
+            }
+        }
+        int[] cells = new int[6 * n * n];
+        for (int y = 0, k = 0; y < n; y++) {
+            for (int x = 0; x < n; x++) {
+                int a = y * (n + 1) + x, b = a + 1, c = a + n + 1, d = c + 1;
+                int[] two = {a, b, d, a, d, c};
+                System.arraycopy(two, 0, cells, k, 6);
+                k += 6;
+            }
+        }
+        int loose = 300;
+        double[] floating = new double[9 * loose];
+        int[] tris = new int[3 * loose];
+        for (int t = 0; t < loose; t++) {
+            double cx = random.nextDouble(-20, 20), cy = random.nextDouble(-20, 20), cz = random.nextDouble(1, 6);
+            for (int k = 0; k < 3; k++) {
+                floating[9 * t + 3 * k] = cx + random.nextDouble(-1.5, 1.5);
+                floating[9 * t + 3 * k + 1] = cy + random.nextDouble(-1.5, 1.5);
+                floating[9 * t + 3 * k + 2] = cz + random.nextDouble(-1.5, 1.5);
+                tris[3 * t + k] = 3 * t + k;
+            }
+        }
+        POSITIONS[0] = terrain;
+        POSITIONS[1] = floating;
+        TRIANGLES[0] = cells;
+        TRIANGLES[1] = tris;
+        TREE = TriangleBvh.build(POSITIONS, TRIANGLES, new long[][] {new long[(2 * n * n + 63) / 64], new long[5]});
+    }
+
+    @Test
+    void packetsAreTakenExactlyWhenTheTreeTestsFloatBoxes() {
+        assertEquals(VectorSupport.ENABLED && VectorSupport.FLOAT_BOXES,
+                TREE.takesPackets());
+    }
+
+    @Test
+    void aCamerasTilesGiveEveryRayItsSingleWalksAnswer() {
+        SplittableRandom random = new SplittableRandom(5);
+        int taken = 0, hits = 0;
+        for (int k = 0; k < PACKETS; k++) {
+            // A pinhole camera above the terrain, an 8 × 8 tile of its pixels (a few tiles cut short).
+            // (Its view at least 2 off the vertical on x and y, more than the tile's spread of 1.75: one octant.)
+            double[] eye = {random.nextDouble(-30, 30), random.nextDouble(-30, 30), random.nextDouble(8, 30)};
+            double[] at = {eye[0] + sign(random) * random.nextDouble(2, 25), eye[1] + sign(random) * random.nextDouble(2, 25),
+                0};
+            double spread = random.nextDouble(0.002, 0.05);
+            int n = k % 10 == 0 ? 1 + random.nextInt(63) : RayPacket.SIZE;
+            double[][] rays = new double[n][];
+            for (int r = 0; r < n; r++) {
+                double[] d = {at[0] - eye[0] + spread * (r % 8 - 3.5) * 10, at[1] - eye[1] + spread * (r / 8 - 3.5) * 10,
+                    at[2] - eye[2]};
+                rays[r] = ray(eye, d, k % 7 == 0 ? random.nextDouble(5, 40) : Double.POSITIVE_INFINITY);
+            }
+            int closest = compare(rays, false), any = compare(rays, true);
+            if (closest >= 0) {
+                taken++;
+                hits += closest;
+                assertEquals(closest, any, "the any-hit walk finds a hit for the rays that have one");
+            }
+        }
+        assertEquals(TREE.takesPackets() ? PACKETS : 0, taken, "packets of one octant from one eye are all taken");
+        assertTrue(!TREE.takesPackets() || hits > PACKETS * 20, "the tiles must hit often enough to test something: " + hits);
+    }
+
+    @Test
+    void raysFromManyOriginsInOneOctantGiveTheSameAnswersToo() {
+        SplittableRandom random = new SplittableRandom(9);
+        int taken = 0, hits = 0;
+        for (int k = 0; k < PACKETS; k++) {
+            double[] direction = {random.nextDouble(0.05, 1), random.nextDouble(0.05, 1), -random.nextDouble(0.2, 1)};
+            double[][] rays = new double[RayPacket.SIZE][];
+            for (int r = 0; r < rays.length; r++) {
+                double[] o = {random.nextDouble(-30, 10), random.nextDouble(-30, 10), random.nextDouble(-1, 9)};
+                double[] d = {direction[0] * random.nextDouble(0.5, 2), direction[1] * random.nextDouble(0.5, 2),
+                    direction[2] * random.nextDouble(0.5, 2)};
+                rays[r] = ray(o, d, r % 3 == 0 ? random.nextDouble(0.5, 30) : Double.POSITIVE_INFINITY);
+            }
+            int closest = compare(rays, false), any = compare(rays, true);
+            if (closest >= 0) {
+                taken++;
+                hits += closest;
+                assertEquals(closest, any, "the any-hit walk finds a hit for the rays that have one");
+            }
+        }
+        assertEquals(TREE.takesPackets() ? PACKETS : 0, taken);
+        assertTrue(!TREE.takesPackets() || hits > PACKETS * 10, "the rays must hit often enough to test something: " + hits);
+    }
+
+    @Test
+    void packetsTheWalkCannotTakeAreRefusedWithNothingWalked() {
+        double[] eye = {0, 0, 20};
+        List<double[][]> refused = new ArrayList<>();
+        // Directions of two octants (x of both signs).
+        refused.add(new double[][] {ray(eye, new double[] {0.1, 0.2, -1}, Double.POSITIVE_INFINITY),
+            ray(eye, new double[] {-0.1, 0.2, -1}, Double.POSITIVE_INFINITY)});
+        // A component the float test takes as zero (parallel to the slabs of y).
+        refused.add(new double[][] {ray(eye, new double[] {0.1, 0.2, -1}, Double.POSITIVE_INFINITY),
+            ray(eye, new double[] {0.1, 0, -1}, Double.POSITIVE_INFINITY)});
+        // An origin far beyond the boxes (the float test would move it).
+        refused.add(new double[][] {ray(new double[] {0, 0, 1e6}, new double[] {0.1, 0.2, -1},
+            Double.POSITIVE_INFINITY)});
+        for (double[][] rays : refused) {
+            assertFalse(walk(rays, false, TraversalStack.get().packet()), "refused: " + rays.length + " rays");
+        }
+        double[][] tooMany = new double[RayPacket.SIZE + 1][];
+        for (int r = 0; r < tooMany.length; r++) {
+            tooMany[r] = ray(eye, new double[] {0.1, 0.2, -1}, Double.POSITIVE_INFINITY);
+        }
+        assertFalse(walk(tooMany, false, TraversalStack.get().packet()), "more rays than a packet holds");
+    }
+
+    @Test
+    void noRayFromInsideAClosedMeshEscapesThroughAPacket() {
+        // A sphere from a subdivided octahedron, turned so that no direction to a vertex has a zero component.
+        List<double[]> vertices = new ArrayList<>();
+        List<int[]> faces = new ArrayList<>();
+        sphere(vertices, faces, 4);
+        double[] positions = new double[3 * vertices.size()];
+        for (int v = 0; v < vertices.size(); v++) {
+            System.arraycopy(vertices.get(v), 0, positions, 3 * v, 3);
+        }
+        int[] triangles = faces.stream().flatMapToInt(java.util.Arrays::stream).toArray();
+        TriangleBvh closed = TriangleBvh.build(new double[][] {positions}, new int[][] {triangles},
+                new long[][] {new long[(faces.size() + 63) / 64]});
+        double[] centre = {0.013, -0.021, 0.007};
+        // Rays at every vertex and edge midpoint, in packets of one octant each.
+        List<List<double[]>> octants = new ArrayList<>();
+        for (int o = 0; o < 8; o++) {
+            octants.add(new ArrayList<>());
+        }
+        for (int[] f : faces) {
+            for (int k = 0; k < 3; k++) {
+                double[] p = vertices.get(f[k]), q = vertices.get(f[(k + 1) % 3]);
+                for (double[] target : new double[][] {p, {(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2}}) {
+                    double[] d = {target[0] - centre[0], target[1] - centre[1], target[2] - centre[2]};
+                    octants.get((d[0] < 0 ? 1 : 0) | (d[1] < 0 ? 2 : 0) | (d[2] < 0 ? 4 : 0))
+                            .add(ray(centre, d, Double.POSITIVE_INFINITY));
+                }
+            }
+        }
+        int escapes = 0, rays = 0, taken = 0;
+        RayPacket packet = TraversalStack.get().packet();
+        for (List<double[]> octant : octants) {
+            for (int from = 0; from < octant.size(); from += RayPacket.SIZE) {
+                double[][] group = octant.subList(from, Math.min(octant.size(), from + RayPacket.SIZE))
+                        .toArray(double[][]::new);
+                for (boolean anyHit : new boolean[] {false, true}) {
+                    if (walk(group, anyHit, packet, closed)) {
+                        taken++;
+                        for (int r = 0; r < group.length; r++) {
+                            escapes += packet.t[r] == Double.POSITIVE_INFINITY ? 1 : 0;
+                        }
+                    }
+                }
+                rays += group.length;
+            }
+        }
+        assertEquals(0, escapes, "escapes through the packet walk, " + rays + " rays");
+        assertEquals(closed.takesPackets(), taken > 0, "packets taken: " + taken);
+    }
+
+    /**
+     * Walks {@code rays} as one packet and, if it was taken, compares each ray's answer with the
+     * single walk's; returns the rays that hit, or −1 if it was not taken.
+     */
+    private static int compare(double[][] rays, boolean anyHit) {
+        TraversalStack stacks = TraversalStack.get();
+        RayPacket packet = stacks.packet();
+        if (!walk(rays, anyHit, packet)) {
+            return -1;
+        }
+        double[] t = packet.t.clone(), b1 = packet.b1.clone(), b2 = packet.b2.clone();
+        int[] part = packet.part.clone(), triangle = packet.triangle.clone();
+        int hits = 0;
+        for (int r = 0; r < rays.length; r++) {
+            double[] q = rays[r];
+            double single = TREE.walk(q[0], q[1], q[2], q[3], q[4], q[5], 1 / q[3], 1 / q[4], 1 / q[5], q[6], anyHit,
+                    null, stacks);
+            String which = "ray " + r + " of " + rays.length + (anyHit ? ", any hit" : "");
+            if (anyHit) {
+                assertEquals(single == Double.POSITIVE_INFINITY, t[r] == Double.POSITIVE_INFINITY, which);
+                hits += single == Double.POSITIVE_INFINITY ? 0 : 1;
+                continue;
+            }
+            assertEquals(Double.doubleToRawLongBits(single), Double.doubleToRawLongBits(t[r]), which);
+            if (single == Double.POSITIVE_INFINITY) {
+                assertEquals(-1, triangle[r], which);
+                continue;
+            }
+            hits++;
+            assertEquals(stacks.hitPart, part[r], which);
+            assertEquals(stacks.hitTriangle, triangle[r], which);
+            assertEquals(Double.doubleToRawLongBits(stacks.hitBary[0]), Double.doubleToRawLongBits(b1[r]), which);
+            assertEquals(Double.doubleToRawLongBits(stacks.hitBary[1]), Double.doubleToRawLongBits(b2[r]), which);
+        }
+        return hits;
+    }
+
+    private static boolean walk(double[][] rays, boolean anyHit, RayPacket packet) {
+        return walk(rays, anyHit, packet, TREE);
+    }
+
+    /** Walks {@code rays} ({@link #ray}'s seven numbers each) through {@code tree} as one packet. */
+    private static boolean walk(double[][] rays, boolean anyHit, RayPacket packet, TriangleBvh tree) {
+        int n = rays.length;
+        double[][] a = new double[9][n];
+        for (int r = 0; r < n; r++) {
+            for (int k = 0; k < 6; k++) {
+                a[k][r] = rays[r][k];
+            }
+            for (int k = 0; k < 3; k++) {
+                a[6 + k][r] = 1 / rays[r][3 + k];
+            }
+            if (r < RayPacket.SIZE) {
+                packet.limit[r] = rays[r][6];
+            }
+        }
+        return tree.walkPacket(a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8], 0, n, anyHit, packet);
+    }
+
+    private static double sign(SplittableRandom random) {
+        return random.nextBoolean() ? 1 : -1;
+    }
+
+    /** A ray as seven numbers: origin, direction, maximum distance. */
+    private static double[] ray(double[] o, double[] d, double maxDistance) {
+        return new double[] {o[0], o[1], o[2], d[0], d[1], d[2], maxDistance};
+    }
+
+    /** An octahedron's faces split {@code levels} times, its vertices pushed onto the unit sphere and turned; vertices shared. */
+    private static void sphere(List<double[]> vertices, List<int[]> faces, int levels) {
+        double[][] start = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+        for (double[] v : start) {
+            vertices.add(v);
+        }
+        int[][] octahedron = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+        List<int[]> current = new ArrayList<>(List.of(octahedron));
+        java.util.Map<Long, Integer> middle = new java.util.HashMap<>();
+        for (int level = 0; level < levels; level++) {
+            List<int[]> next = new ArrayList<>();
+            for (int[] f : current) {
+                int ab = mid(vertices, middle, f[0], f[1]), bc = mid(vertices, middle, f[1], f[2]);
+                int ca = mid(vertices, middle, f[2], f[0]);
+                next.add(new int[] {f[0], ab, ca});
+                next.add(new int[] {ab, f[1], bc});
+                next.add(new int[] {ca, bc, f[2]});
+                next.add(new int[] {ab, bc, ca});
+            }
+            current = next;
+        }
+        faces.addAll(current);
+        double c = Math.cos(0.7), s = Math.sin(0.7), c2 = Math.cos(0.4), s2 = Math.sin(0.4);
+        for (int v = 0; v < vertices.size(); v++) {
+            double[] p = vertices.get(v);
+            double len = Math.sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+            double x = p[0] / len, y = p[1] / len, z = p[2] / len;
+            double x1 = c * x - s * y, y1 = s * x + c * y;
+            vertices.set(v, new double[] {x1, c2 * y1 - s2 * z, s2 * y1 + c2 * z});
+        }
+    }
+
+    private static int mid(List<double[]> vertices, java.util.Map<Long, Integer> middle, int a, int b) {
+        long key = (long) Math.min(a, b) << 32 | Math.max(a, b);
+        return middle.computeIfAbsent(key, k -> {
+            double[] p = vertices.get(a), q = vertices.get(b);
+            vertices.add(new double[] {(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2});
+            return vertices.size() - 1;
+        });
+    }
+}
