@@ -37,15 +37,16 @@ final class EmbreePairs {
 
     /**
      * Times {@code pairs} interleaved pairs on {@code rays} and prints each pair and the
-     * medians of the ratios {@code hitDistance ÷ rtcIntersect1}, {@code intersect ÷ rtcIntersect1}
-     * and {@code intersects ÷ rtcOccluded1}.
+     * medians of the ratios {@code hitDistance ÷ rtcIntersect1}, {@code intersect ÷ rtcIntersect1},
+     * {@code intersects ÷ rtcOccluded1} and {@code batch ÷ rtcIntersect1} (the batch query's closest
+     * hits against Embree's single rays: the issue's stretch target).
      */
     static void run(Path embreeRef, Path scene, Path rays, int pairs, Pass rayo)
             throws IOException, InterruptedException {
         if (pairs < 1) {
             throw new IllegalArgumentException("--embree-pairs must be at least 1, not " + pairs);
         }
-        double[][] ratios = new double[3][pairs];
+        double[][] ratios = new double[4][pairs];
         for (int p = 0; p < pairs; p++) {
             double[] embree;
             double[] mine;
@@ -59,19 +60,21 @@ final class EmbreePairs {
             ratios[0][p] = mine[0] / embree[0];
             ratios[1][p] = mine[1] / embree[0];
             ratios[2][p] = mine[2] / embree[1];
+            ratios[3][p] = mine[3] / embree[0];
             System.out.printf(Locale.ROOT, "    pair %d (%s first): Embree intersect1 %.2f, occluded1 %.2f M | rayo"
-                    + " hitDistance %.2f, intersect %.2f, intersects %.2f M | %.3f %.3f %.3f%n", p + 1,
-                    p % 2 == 0 ? "Embree" : "rayo", embree[0], embree[1], mine[0], mine[1], mine[2], ratios[0][p],
-                    ratios[1][p], ratios[2][p]);
+                    + " hitDistance %.2f, intersect %.2f, intersects %.2f, batch %.2f M | %.3f %.3f %.3f %.3f%n", p + 1,
+                    p % 2 == 0 ? "Embree" : "rayo", embree[0], embree[1], mine[0], mine[1], mine[2], mine[3],
+                    ratios[0][p], ratios[1][p], ratios[2][p], ratios[3][p]);
         }
         System.out.printf(Locale.ROOT, "  vs Embree, %d interleaved pairs: hitDistance/intersect1 %s | intersect/intersect1"
-                + " %s | intersects/occluded1 %s%n", pairs, summary(ratios[0]), summary(ratios[1]), summary(ratios[2]));
+                + " %s | intersects/occluded1 %s | batch/intersect1 %s%n", pairs, summary(ratios[0]), summary(ratios[1]),
+                summary(ratios[2]), summary(ratios[3]));
     }
 
-    /** rayo's one-thread rates in M rays/s: hitDistance, intersect, intersects. */
+    /** rayo's one-thread rates in M rays/s: hitDistance, intersect, intersects, batch (closest hits through a {@code RayBatch}). */
     private static double[] rayo(Pass rayo) throws InterruptedException {
         return new double[] {rayo.rate(RayBench.Query.HIT_DISTANCE) / 1e6, rayo.rate(RayBench.Query.INTERSECT) / 1e6,
-            rayo.rate(RayBench.Query.INTERSECTS) / 1e6};
+            rayo.rate(RayBench.Query.INTERSECTS) / 1e6, rayo.rate(RayBench.Query.BATCH) / 1e6};
     }
 
     /** One run of {@code embree_ref} on one ray file: its one-thread {@code rtcIntersect1} and {@code rtcOccluded1} rates, M rays/s. */

@@ -75,18 +75,20 @@ public final class Renderer {
         return new Rendering(picture, stats);
     }
 
-    /** Runs every row of {@code frame} on the pool; returns the shadow rays cast. */
+    /** Runs every band of {@value Frame#TILE} rows of {@code frame} on the pool; returns the shadow rays cast. */
     private long runRows(Frame frame, ProgressListener progress) {
         int height = options.height();
         AtomicInteger finished = new AtomicInteger();
         ExecutorService pool = Executors.newFixedThreadPool(options.threads(), new WorkerThreads());
         try {
-            List<Future<Long>> rows = new ArrayList<>(height);
-            for (int y = 0; y < height; y++) {
-                int row = y;
+            List<Future<Long>> rows = new ArrayList<>(height / Frame.TILE + 1);
+            for (int y = 0; y < height; y += Frame.TILE) {
+                int band = y, count = Math.min(Frame.TILE, height - y);
                 rows.add(pool.submit(() -> {
-                    long shadow = frame.renderRow(row);
-                    progress.rowsFinished(finished.incrementAndGet(), height);
+                    long shadow = frame.renderBand(band);
+                    for (int k = 0; k < count; k++) {
+                        progress.rowsFinished(finished.incrementAndGet(), height); // (each row of the band once)
+                    }
                     return shadow;
                 }));
             }
@@ -114,6 +116,9 @@ public final class Renderer {
 
     /** The per-render state: camera, shader and the arrays the rows write. */
     private static final class Frame {
+
+        /** The side of a tile, in pixels: its {@code TILE²} rays fill one packet of the scene's walk. */
+        static final int TILE = 8;
 
         private final Scene scene;
         private final RenderOptions options;
@@ -145,42 +150,58 @@ public final class Renderer {
         }
 
         /**
-         * Renders row {@code y}; returns the shadow rays it cast. The row's camera rays go to the
-         * scene as one {@link RayBatch} (the closest hits of all of them, then the shading of
-         * each hit), which gives the same answers as one query per pixel.
+         * Renders the band of rows {@code y0 .. y0 + }{@value #TILE}{@code  − 1} (fewer at the
+         * picture's foot), tile by tile; returns the shadow rays it cast. Each tile of
+         * {@value #TILE} × {@value #TILE} pixels goes to the scene as one {@link RayBatch} (the
+         * closest hits of all its camera rays, then the shading of each hit): rays that leave one
+         * eye close together, which the scene walks as one packet, and the same answers as one
+         * query per pixel.
          */
-        long renderRow(int y) {
+        long renderBand(int y0) {
             long shadowRays = 0;
             double[] shade = new double[3];
-            RayBatch batch = new RayBatch(width);
-            for (int x = 0; x < width; x++) {
-                batch.add(camera.ray(x + 0.5, y + 0.5, width, options.height()));
-            }
-            if (options.mode() == RenderMode.COST) {
-                for (int x = 0; x < width; x++) {
-                    cost[y * width + x] = scene.traversalCost(batch.getRay(x));
-                }
-                return 0;
-            }
-            scene.intersect(batch);
-            for (int x = 0; x < width; x++) {
-                int i = y * width + x;
-                switch (options.mode()) {
-                    case SHADED -> {
-                        if (batch.isHit(x)) {
-                            CollisionData hit = scene.collisionData(batch, x);
-                            shadowRays += lambert.shade(hit, batch.getRay(x), shade);
-                            radiance.set(x, y, shade[0], shade[1], shade[2]);
-                        } else {
-                            missed[i] = true;
-                        }
+            int height = options.height(), y1 = Math.min(height, y0 + TILE);
+            RayBatch batch = new RayBatch(TILE * TILE);
+            for (int x0 = 0; x0 < width; x0 += TILE) {
+                int x1 = Math.min(width, x0 + TILE);
+                batch.clear();
+                for (int y = y0; y < y1; y++) {
+                    for (int x = x0; x < x1; x++) {
+                        batch.add(camera.ray(x + 0.5, y + 0.5, width, height));
                     }
-                    case NORMALS -> rgb[i] = batch.isHit(x) ? normalColour(scene.collisionData(batch, x).getNormal()) : 0;
-                    case DEPTH -> depth[i] = batch.getT(x);
-                    default -> throw new AssertionError(options.mode());
+                }
+                if (options.mode() == RenderMode.COST) {
+                    for (int k = 0; k < batch.size(); k++) {
+                        cost[pixel(x0, x1, y0, k)] = scene.traversalCost(batch.getRay(k));
+                    }
+                    continue;
+                }
+                scene.intersect(batch);
+                for (int k = 0; k < batch.size(); k++) {
+                    int i = pixel(x0, x1, y0, k);
+                    switch (options.mode()) {
+                        case SHADED -> {
+                            if (batch.isHit(k)) {
+                                CollisionData hit = scene.collisionData(batch, k);
+                                shadowRays += lambert.shade(hit, batch.getRay(k), shade);
+                                radiance.set(i % width, i / width, shade[0], shade[1], shade[2]);
+                            } else {
+                                missed[i] = true;
+                            }
+                        }
+                        case NORMALS -> rgb[i] = batch.isHit(k) ? normalColour(scene.collisionData(batch, k).getNormal()) : 0;
+                        case DEPTH -> depth[i] = batch.getT(k);
+                        default -> throw new AssertionError(options.mode());
+                    }
                 }
             }
             return shadowRays;
+        }
+
+        /** The pixel (row-major index) of ray {@code k} of the tile of columns {@code x0 .. x1 − 1} from row {@code y0}. */
+        private int pixel(int x0, int x1, int y0, int k) {
+            int across = x1 - x0;
+            return (y0 + k / across) * width + x0 + k % across;
         }
 
         /**
