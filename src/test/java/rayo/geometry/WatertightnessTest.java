@@ -70,10 +70,14 @@ class WatertightnessTest {
             List<Ray> rays) {
         int meshEscapes = 0, sceneEscapes = 0, anyHitEscapes = 0, intersectEscapes = 0, batchEscapes = 0;
         rayo.geometry.RayBatch batch = new rayo.geometry.RayBatch(256);
-        for (int start = 0; start < rays.size(); start += batch.capacity()) {
+        // The rays as made, and again sorted by direction, so that the batches hold narrow bundles that
+        // the scene walks as packets (where the vector walk runs: rayo.geometry.accel.PacketWalk).
+        List<Ray> both = new java.util.ArrayList<>(rays);
+        both.addAll(rays.stream().sorted(java.util.Comparator.comparingLong(WatertightnessTest::directionCell)).toList());
+        for (int start = 0; start < both.size(); start += batch.capacity()) {
             batch.clear();
-            for (int i = start; i < Math.min(rays.size(), start + batch.capacity()); i++) {
-                batch.add(rays.get(i));
+            for (int i = start; i < Math.min(both.size(), start + batch.capacity()); i++) {
+                batch.add(both.get(i));
             }
             scene.intersect(batch);
             for (int i = 0; i < batch.size(); i++) {
@@ -105,6 +109,18 @@ class WatertightnessTest {
         assertEquals(0, anyHitEscapes, "escapes through Scene.intersects, " + where);
         assertEquals(0, intersectEscapes, "escapes through Scene.intersect, " + where);
         assertEquals(0, batchEscapes, "escapes through the batch queries, " + where);
+    }
+
+    /** The cell of a fine grid on the cube of directions that {@code ray}'s direction points through (one octant a cell). */
+    private static long directionCell(Ray ray) {
+        Vector3 d = ray.getDirection();
+        double[] c = {d.x(), d.y(), d.z()};
+        double m = Math.max(Math.abs(c[0]), Math.max(Math.abs(c[1]), Math.abs(c[2])));
+        long cell = 0;
+        for (double a : c) {
+            cell = cell * 64 + (long) Math.floor((a / m + 1) * 16) * 2 + (a < 0 ? 1 : 0);
+        }
+        return cell;
     }
 
     /**

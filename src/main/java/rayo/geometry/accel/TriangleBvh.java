@@ -481,13 +481,17 @@ public final class TriangleBvh {
      * packet walk does not take these rays; then the caller walks them one by one. It takes them
      * when {@link #takesPackets}, {@code 1 ≤ n ≤ }{@value RayPacket#SIZE}, and every ray is
      * taken by the float test as it is ({@link FloatBoxes#AS_IS}), with no direction component
-     * taken as zero, and has the same signs of its direction's components as the first: the
-     * rays of a camera's tile, or of any bundle that leaves one region in one octant.
+     * taken as zero, and has the same signs of its direction's components as the first, and the
+     * directions make a compact bundle ({@link #compact}): the rays of a camera's tile, or of any
+     * narrow bundle that leaves one region in one octant.
      */
     public boolean walkPacket(double[] ox, double[] oy, double[] oz, double[] dx, double[] dy, double[] dz,
             double[] ix, double[] iy, double[] iz, int from, int n, boolean anyHit, RayPacket packet) {
         WideBvh bvh = wide;
         if (!takesPackets() || n < 1 || n > RayPacket.SIZE) {
+            return false;
+        }
+        if (!compact(dx, dy, dz, from, n, Watertight.axisZ(dx[from], dy[from], dz[from]))) {
             return false;
         }
         double extent = bvh.floatExtent;
@@ -513,6 +517,37 @@ public final class TriangleBvh {
         }
         return true;
     }
+
+    /**
+     * Whether the directions of rays {@code from .. from + n − 1} make a compact bundle, one the
+     * packet walk serves faster than single rays: seen along axis {@code k} (the first ray's
+     * largest component), the ranges {@code R_u, R_v} of their slopes {@code d_u/|d_k|},
+     * {@code d_v/|d_k|} are at most {@value #PACKET_SPREAD} each (about 14°) and, for more than
+     * 8 rays, within {@value #PACKET_ASPECT}× of each other (or both below {@code 2⁻²⁰}). A
+     * camera's 8 × 8 tile is; 64 pixels of one row are not (their frustum is 64 times longer than
+     * wide, and walked as one packet they ran at 0.80× single rays: docs/benchmarks.md, stop 33).
+     */
+    static boolean compact(double[] dx, double[] dy, double[] dz, int from, int n, int k) {
+        double lowU = Double.POSITIVE_INFINITY, highU = Double.NEGATIVE_INFINITY;
+        double lowV = Double.POSITIVE_INFINITY, highV = Double.NEGATIVE_INFINITY;
+        for (int i = from; i < from + n; i++) {
+            double x = dx[i], y = dy[i], z = dz[i];
+            double along = Math.abs(k == 0 ? x : k == 1 ? y : z);
+            double u = (k == 0 ? y : x) / along, v = (k == 2 ? y : z) / along;
+            lowU = Math.min(lowU, u);
+            highU = Math.max(highU, u);
+            lowV = Math.min(lowV, v);
+            highV = Math.max(highV, v);
+        }
+        double ru = highU - lowU, rv = highV - lowV;
+        return ru <= PACKET_SPREAD && rv <= PACKET_SPREAD && (n <= 8 || Math.max(ru, rv) <= 0x1p-20
+                || ru <= PACKET_ASPECT * rv && rv <= PACKET_ASPECT * ru);
+    }
+
+    /** The widest range of slopes a packet's directions may have ({@link #compact}). */
+    static final double PACKET_SPREAD = 0.25;
+    /** How much longer than wide a packet's bundle of directions may be ({@link #compact}). */
+    static final double PACKET_ASPECT = 4;
 
     /**
      * Whether a hit at {@code t ≤ best} (the kernel admits {@code t = best}) of leaf entry

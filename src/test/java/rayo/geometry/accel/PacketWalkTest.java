@@ -76,17 +76,18 @@ class PacketWalkTest {
         SplittableRandom random = new SplittableRandom(5);
         int taken = 0, hits = 0;
         for (int k = 0; k < PACKETS; k++) {
-            // A pinhole camera above the terrain, an 8 × 8 tile of its pixels (a few tiles cut short).
-            // (Its view at least 2 off the vertical on x and y, more than the tile's spread of 1.75: one octant.)
+            // A pinhole camera above the terrain, an 8 × 8 tile of its pixels (a few tiles cut short),
+            // its view at least 2 off the vertical on x and y (more than the tile's spread: one octant).
             double[] eye = {random.nextDouble(-30, 30), random.nextDouble(-30, 30), random.nextDouble(8, 30)};
-            double[] at = {eye[0] + sign(random) * random.nextDouble(2, 25), eye[1] + sign(random) * random.nextDouble(2, 25),
-                0};
-            double spread = random.nextDouble(0.002, 0.05);
+            double[] view = {sign(random) * random.nextDouble(2, 25), sign(random) * random.nextDouble(2, 25), -eye[2]};
+            double[] right = unit(cross(view, new double[] {0, 0, 1})), up = unit(cross(right, view));
+            double pixel = random.nextDouble(0.0005, 0.003) * length(view);
             int n = k % 10 == 0 ? 1 + random.nextInt(63) : RayPacket.SIZE;
             double[][] rays = new double[n][];
             for (int r = 0; r < n; r++) {
-                double[] d = {at[0] - eye[0] + spread * (r % 8 - 3.5) * 10, at[1] - eye[1] + spread * (r / 8 - 3.5) * 10,
-                    at[2] - eye[2]};
+                double sx = pixel * (r % 8 - 3.5), sy = pixel * (r / 8 - 3.5);
+                double[] d = {view[0] + sx * right[0] + sy * up[0], view[1] + sx * right[1] + sy * up[1],
+                    view[2] + sx * right[2] + sy * up[2]};
                 rays[r] = ray(eye, d, k % 7 == 0 ? random.nextDouble(5, 40) : Double.POSITIVE_INFINITY);
             }
             int closest = compare(rays, false), any = compare(rays, true);
@@ -105,12 +106,14 @@ class PacketWalkTest {
         SplittableRandom random = new SplittableRandom(9);
         int taken = 0, hits = 0;
         for (int k = 0; k < PACKETS; k++) {
-            double[] direction = {random.nextDouble(0.05, 1), random.nextDouble(0.05, 1), -random.nextDouble(0.2, 1)};
+            // A narrow bundle (slopes within 0.1 of one direction, seen along z) from origins anywhere in a slab.
+            double[] direction = {random.nextDouble(0.2, 1), random.nextDouble(0.2, 1), -1};
             double[][] rays = new double[RayPacket.SIZE][];
             for (int r = 0; r < rays.length; r++) {
                 double[] o = {random.nextDouble(-30, 10), random.nextDouble(-30, 10), random.nextDouble(-1, 9)};
-                double[] d = {direction[0] * random.nextDouble(0.5, 2), direction[1] * random.nextDouble(0.5, 2),
-                    direction[2] * random.nextDouble(0.5, 2)};
+                double scale = random.nextDouble(0.5, 2);
+                double[] d = {scale * (direction[0] + random.nextDouble(0.1)), scale * (direction[1] + random.nextDouble(0.1)),
+                    scale * direction[2]};
                 rays[r] = ray(o, d, r % 3 == 0 ? random.nextDouble(0.5, 30) : Double.POSITIVE_INFINITY);
             }
             int closest = compare(rays, false), any = compare(rays, true);
@@ -137,6 +140,15 @@ class PacketWalkTest {
         // An origin far beyond the boxes (the float test would move it).
         refused.add(new double[][] {ray(new double[] {0, 0, 1e6}, new double[] {0.1, 0.2, -1},
             Double.POSITIVE_INFINITY)});
+        // A row of pixels: 64 directions along one line (their frustum 64 times longer than wide).
+        double[][] row = new double[RayPacket.SIZE][];
+        for (int r = 0; r < row.length; r++) {
+            row[r] = ray(eye, new double[] {0.1 + 0.002 * r, 0.2, -1}, Double.POSITIVE_INFINITY);
+        }
+        refused.add(row);
+        // A wide bundle: slopes 0.3 apart.
+        refused.add(new double[][] {ray(eye, new double[] {0.1, 0.2, -1}, Double.POSITIVE_INFINITY),
+            ray(eye, new double[] {0.4, 0.5, -1}, Double.POSITIVE_INFINITY)});
         for (double[][] rays : refused) {
             assertFalse(walk(rays, false, TraversalStack.get().packet()), "refused: " + rays.length + " rays");
         }
@@ -161,26 +173,29 @@ class PacketWalkTest {
         TriangleBvh closed = TriangleBvh.build(new double[][] {positions}, new int[][] {triangles},
                 new long[][] {new long[(faces.size() + 63) / 64]});
         double[] centre = {0.013, -0.021, 0.007};
-        // Rays at every vertex and edge midpoint, in packets of one octant each.
-        List<List<double[]>> octants = new ArrayList<>();
-        for (int o = 0; o < 8; o++) {
-            octants.add(new ArrayList<>());
-        }
+        // Rays at every vertex and edge midpoint, in packets of the rays through one cell of a fine grid of
+        // directions (within one octant: the cells are the grid's on the cube of directions).
+        java.util.Map<Long, List<double[]>> cells = new java.util.TreeMap<>();
         for (int[] f : faces) {
             for (int k = 0; k < 3; k++) {
                 double[] p = vertices.get(f[k]), q = vertices.get(f[(k + 1) % 3]);
                 for (double[] target : new double[][] {p, {(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2}}) {
                     double[] d = {target[0] - centre[0], target[1] - centre[1], target[2] - centre[2]};
-                    octants.get((d[0] < 0 ? 1 : 0) | (d[1] < 0 ? 2 : 0) | (d[2] < 0 ? 4 : 0))
-                            .add(ray(centre, d, Double.POSITIVE_INFINITY));
+                    double m = Math.max(Math.abs(d[0]), Math.max(Math.abs(d[1]), Math.abs(d[2])));
+                    long cell = 0;
+                    for (int a = 0; a < 3; a++) {
+                        cell = cell * 64 + (long) Math.floor((d[a] / m + 1) * 16) * 2 + (d[a] < 0 ? 1 : 0);
+                    }
+                    cells.computeIfAbsent(cell, c -> new ArrayList<>()).add(ray(centre, d, Double.POSITIVE_INFINITY));
                 }
             }
         }
-        int escapes = 0, rays = 0, taken = 0;
+        List<List<double[]>> bundles = new ArrayList<>(cells.values());
+        int escapes = 0, rays = 0, taken = 0, packets = 0;
         RayPacket packet = TraversalStack.get().packet();
-        for (List<double[]> octant : octants) {
-            for (int from = 0; from < octant.size(); from += RayPacket.SIZE) {
-                double[][] group = octant.subList(from, Math.min(octant.size(), from + RayPacket.SIZE))
+        for (List<double[]> bundle : bundles) {
+            for (int from = 0; from < bundle.size(); from += RayPacket.SIZE) {
+                double[][] group = bundle.subList(from, Math.min(bundle.size(), from + RayPacket.SIZE))
                         .toArray(double[][]::new);
                 for (boolean anyHit : new boolean[] {false, true}) {
                     if (walk(group, anyHit, packet, closed)) {
@@ -191,10 +206,11 @@ class PacketWalkTest {
                     }
                 }
                 rays += group.length;
+                packets++;
             }
         }
         assertEquals(0, escapes, "escapes through the packet walk, " + rays + " rays");
-        assertEquals(closed.takesPackets(), taken > 0, "packets taken: " + taken);
+        assertTrue(closed.takesPackets() ? taken > packets : taken == 0, "packets taken: " + taken + " of 2 × " + packets);
     }
 
     /**
@@ -254,6 +270,19 @@ class PacketWalkTest {
             }
         }
         return tree.walkPacket(a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8], 0, n, anyHit, packet);
+    }
+
+    private static double[] cross(double[] a, double[] b) {
+        return new double[] {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    }
+
+    private static double length(double[] a) {
+        return Math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    }
+
+    private static double[] unit(double[] a) {
+        double l = length(a);
+        return new double[] {a[0] / l, a[1] / l, a[2] / l};
     }
 
     private static double sign(SplittableRandom random) {
