@@ -27,8 +27,9 @@ module rayo {
     requires static com.fasterxml.jackson.databind;
     requires static info.picocli;
     requires static me.tongfei.progressbar;
-    // The wide walk's box tests (rayo.geometry.accel.VectorWalk), used only when the JVM is
-    // started with --add-modules jdk.incubator.vector; without it the scalar walk runs.
+    // The wide walk's box tests and the packets of the batch query (rayo.geometry.accel.VectorWalk,
+    // PacketWalk), used only when the JVM is started with --add-modules jdk.incubator.vector;
+    // without it the scalar walk runs, one ray at a time.
     requires static jdk.incubator.vector;
 
     exports rayo.math;

@@ -64,6 +64,26 @@ final class LectureFixture {
         return rays;
     }
 
+    /**
+     * The same camera rays in tiles of 8 × 8 pixels, left to right and top to bottom, each tile's
+     * rows in turn: the order a renderer that traces tiles casts them in.
+     */
+    static Ray[] cameraTiles(Scene scene) {
+        Camera camera = scene.getCamera().orElseThrow();
+        Ray[] rays = new Ray[RAYS];
+        int k = 0;
+        for (int ty = 0; ty < HEIGHT; ty += 8) {
+            for (int tx = 0; tx < WIDTH; tx += 8) {
+                for (int y = ty; y < Math.min(HEIGHT, ty + 8); y++) {
+                    for (int x = tx; x < Math.min(WIDTH, tx + 8); x++) {
+                        rays[k++] = camera.ray(x + 0.5, y + 0.5, WIDTH, HEIGHT);
+                    }
+                }
+            }
+        }
+        return rays;
+    }
+
     static Ray[] incoherentRays(Scene scene) {
         AABB b = scene.getBounds();
         SplittableRandom random = new SplittableRandom(20261215);

@@ -49,6 +49,8 @@ public class SceneBenchmark {
 
     Scene scene;
     Ray[] camera;
+    /** The camera rays in tiles of 8 × 8 ({@link LectureFixture#cameraTiles}). */
+    Ray[] cameraTiles;
     Ray[] incoherent;
     Ray[] shadow;
     Ray[] blocked;
@@ -58,6 +60,7 @@ public class SceneBenchmark {
         scene = copyCorners ? LectureFixture.scene().toBuilder().copyCornersIntoLeaves(true).build()
                 : LectureFixture.scene();
         camera = LectureFixture.cameraRays(scene);
+        cameraTiles = LectureFixture.cameraTiles(scene);
         incoherent = LectureFixture.incoherentRays(scene);
         shadow = LectureFixture.shadowRays(scene, camera);
         blocked = LectureFixture.blockedShadowRays(scene, shadow);
@@ -104,9 +107,9 @@ public class SceneBenchmark {
     }
 
     /**
-     * The camera rays through the batch query, 256 at a time (a 16 × 16 tile's worth, in row
-     * order), against {@link #closestHit_camera}: inside, each ray walks alone (the packet walks
-     * measured in stop 11 did not pay, docs/benchmarks.md).
+     * The camera rays through the batch query, 256 at a time in row order (a 16 × 16 tile's worth
+     * of rays, but 256 pixels of one row), against {@link #closestHit_camera}: inside, each ray
+     * walks alone, since a row's 64 rays are no compact bundle for the packet walk (stop 33).
      */
     @Benchmark
     @OperationsPerInvocation(LectureFixture.RAYS)
@@ -117,6 +120,36 @@ public class SceneBenchmark {
             rays.clear();
             for (int i = first, end = Math.min(camera.length, first + rays.capacity()); i < end; i++) {
                 rays.add(camera[i]);
+            }
+            scene.intersect(rays);
+            for (int i = 0; i < rays.size(); i++) {
+                if (rays.isHit(i)) {
+                    sum += rays.getT(i);
+                }
+            }
+        }
+        return sum;
+    }
+
+    /** One thread's reusable batch of one tile ({@link #closestHit_cameraTiles}). */
+    @State(Scope.Thread)
+    public static class Tile {
+        final RayBatch rays = new RayBatch(64);
+    }
+
+    /**
+     * The camera rays through the batch query, a tile of 8 × 8 pixels at a time: each batch one
+     * packet of the packet walk (stop 33), against {@link #closestHit_camera}.
+     */
+    @Benchmark
+    @OperationsPerInvocation(LectureFixture.RAYS)
+    public double closestHit_cameraTiles(Tile tile) {
+        RayBatch rays = tile.rays;
+        double sum = 0;
+        for (int first = 0; first < cameraTiles.length; first += rays.capacity()) {
+            rays.clear();
+            for (int i = first, end = Math.min(cameraTiles.length, first + rays.capacity()); i < end; i++) {
+                rays.add(cameraTiles[i]);
             }
             scene.intersect(rays);
             for (int i = 0; i < rays.size(); i++) {

@@ -210,7 +210,9 @@ public final class Aggregate {
     /**
      * The closest hits of every ray of {@code batch}, written into it
      * ({@link RayBatch#getT(int)}, {@link RayBatch#getObjectIndex(int)} and the rest): the same
-     * answers as {@link #hitDistance} ray by ray, allocation-free.
+     * answers as {@link #hitDistance} ray by ray, allocation-free. Each 64 rays that make a
+     * compact bundle go through the tree of meshes as one packet ({@link TriangleBvh#walkPacket}),
+     * the others one by one.
      *
      * @param batch the rays, world space, each bounded by its own maximum distance; for each
      *     of its {@link RayBatch#size()} rays the answers are overwritten (a miss sets

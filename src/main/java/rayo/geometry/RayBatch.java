@@ -17,6 +17,14 @@ import rayo.math.Vector3;
  * and {@link #getTriangleIndex(int)} those of {@code scene.intersect(getRay(i))}.
  * {@code Scene.collisionData(batch, i)} gives the full {@link CollisionData} of a hit.
  *
+ * <p><b>Tiles are faster.</b> Every 64 rays of a batch (rays {@code 0..63}, {@code 64..127}, …)
+ * that leave one eye, or one small region, as a narrow bundle in one octant, such as the
+ * 8 × 8 pixels of a camera's tile, are walked through the scene's tree of meshes as one packet:
+ * one box test a node for all of them, then each ray's own tests at the leaves (with
+ * {@code --add-modules jdk.incubator.vector}; docs/benchmarks.md, stop 33: 1.3–1.5× single rays
+ * on the lecture scene's camera rays). Other rays, the 64 pixels of one row among them, are
+ * walked one by one. Either way the answers are the same.
+ *
  * <p>Not thread-safe: one batch per thread, as one tile per thread.
  */
 public final class RayBatch {

@@ -13,7 +13,7 @@ import jdk.incubator.vector.VectorSpecies;
  * the default: on AVX2 since stop 23, on AVX-512 since stop 29; conservative through boxes
  * widened once when the tree is built, so no box a ray meets is missed, and the answers are the
  * same bit for bit), or, asked for, eight doubles (512 bits, AVX-512) for an 8-wide one
- * ({@link #walk8}). The only class of rayo that
+ * ({@link #walk8}). With {@link PacketWalk}, the only class of rayo that
  * names the incubator module: it is loaded only when {@link VectorSupport#ENABLED} says the
  * module is there, so without {@code --add-modules jdk.incubator.vector} nothing of it runs
  * and the scalar binary walk is used instead.
