@@ -76,16 +76,18 @@ class PacketWalkTest {
         SplittableRandom random = new SplittableRandom(5);
         int taken = 0, hits = 0;
         for (int k = 0; k < PACKETS; k++) {
-            // A pinhole camera above the terrain, an 8 × 8 tile of its pixels (a few tiles cut short),
+            // A pinhole camera above the terrain, an 8 × 8 tile of its pixels,
             // its view at least 2 off the vertical on x and y (more than the tile's spread: one octant).
             double[] eye = {random.nextDouble(-30, 30), random.nextDouble(-30, 30), random.nextDouble(8, 30)};
             double[] view = {sign(random) * random.nextDouble(2, 25), sign(random) * random.nextDouble(2, 25), -eye[2]};
             double[] right = unit(cross(view, new double[] {0, 0, 1})), up = unit(cross(right, view));
             double pixel = random.nextDouble(0.0005, 0.003) * length(view);
-            int n = k % 10 == 0 ? 1 + random.nextInt(63) : RayPacket.SIZE;
+            // (Every tenth a smaller square, as a tile at the picture's corner may be; a thin strip of
+            // more than 8 rays is no compact bundle, packetsTheWalkCannotTakeAreRefusedWithNothingWalked.)
+            int side = k % 10 == 0 ? 1 + random.nextInt(8) : 8, n = side * side;
             double[][] rays = new double[n][];
             for (int r = 0; r < n; r++) {
-                double sx = pixel * (r % 8 - 3.5), sy = pixel * (r / 8 - 3.5);
+                double sx = pixel * (r % side - 3.5), sy = pixel * (r / side - 3.5);
                 double[] d = {view[0] + sx * right[0] + sy * up[0], view[1] + sx * right[1] + sy * up[1],
                     view[2] + sx * right[2] + sy * up[2]};
                 rays[r] = ray(eye, d, k % 7 == 0 ? random.nextDouble(5, 40) : Double.POSITIVE_INFINITY);
