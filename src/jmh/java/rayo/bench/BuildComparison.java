@@ -27,7 +27,9 @@ import java.util.Locale;
  * cast twice in a row ({@code hitDistanceTwice}, {@code intersectsTwice}: the second cast runs from the cache, so the difference to
  * one cast is what a ray costs without waiting on memory), or {@code batch}: that query through
  * a {@link rayo.geometry.RayBatch} of {@value PassRunner#BATCH} rays ({@code hitDistanceBatch}
- * runs {@code Scene.intersect(batch)}, {@code intersectsBatch} {@code Scene.intersects(batch)}), or {@code scene=PATH}:
+ * runs {@code Scene.intersect(batch)}, {@code intersectsBatch} {@code Scene.intersects(batch)}), or {@code numbers}: the
+ * same, the batch filled from the rays' numbers ({@code RayBatch.add(ox, oy, oz, dx, dy, dz, tMax)}) instead of their
+ * {@code Ray} objects ({@code hitDistanceNumbers}, {@code intersectsNumbers}), or {@code scene=PATH}:
  * that build loads this OBJ instead of {@code SCENE.obj} (the same geometry written another way, say). {@code scripts/compare-builds.sh}
  * builds the jars.
  *
@@ -98,7 +100,7 @@ public final class BuildComparison {
             for (int b = 0; b < n; b++) {
                 String plain = name.contains("shadow") ? "intersects" : "hitDistance";
                 q[b] = query[b] == null ? plain
-                        : query[b].equals("twice") || query[b].equals("batch") ? plain + query[b].substring(0, 1)
+                        : query[b].equals("twice") || query[b].equals("batch") || query[b].equals("numbers") ? plain + query[b].substring(0, 1)
                                 .toUpperCase() + query[b].substring(1) : query[b];
             }
             for (int warm = 0; warm < 3; warm++) {

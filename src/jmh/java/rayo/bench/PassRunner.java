@@ -19,6 +19,8 @@ public final class PassRunner {
 
     private final Scene scene;
     private final Ray[][] sets;
+    /** The same rays as numbers, seven a ray ({@link RayBench#numbers}). */
+    private final double[][] numbers;
     private final RayBatch batch = new RayBatch(BATCH);
 
     /**
@@ -34,8 +36,10 @@ public final class PassRunner {
         scene = Boolean.getBoolean("rayo.bench.copyCorners") ? loaded.toBuilder().copyCornersIntoLeaves(true).build()
                 : loaded;
         sets = new Ray[rayFiles.length][];
+        numbers = new double[rayFiles.length][];
         for (int i = 0; i < rayFiles.length; i++) {
             sets[i] = RayBench.readRays(Path.of(rayFiles[i]));
+            numbers[i] = RayBench.numbers(sets[i]);
         }
         Ray first = sets[0][0];
         if (scene.intersect(first).isHit() != scene.intersects(first)) {
@@ -53,19 +57,27 @@ public final class PassRunner {
      * ({@code "hitDistance"}, {@code "intersects"} or {@code "intersect"}; or
      * {@code "hitDistanceTwice"}, {@code "intersectsTwice"}: each ray cast twice in a row; or
      * {@code "hitDistanceBatch"}, {@code "intersectsBatch"}: the rays {@value #BATCH} at a time
-     * through {@code Scene.intersect(RayBatch)} and {@code Scene.intersects(RayBatch)}).
+     * through {@code Scene.intersect(RayBatch)} and {@code Scene.intersects(RayBatch)}; or
+     * {@code "hitDistanceNumbers"}, {@code "intersectsNumbers"}: the same, each batch filled
+     * from the rays' numbers instead of their {@code Ray} objects).
      */
     public long pass(int set, String query) {
         ThreadMXBean bean = ManagementFactory.getThreadMXBean();
         long start = bean.getCurrentThreadCpuTime();
         long sum = 0;
-        if (query.endsWith("Batch")) {
-            boolean anyHit = query.equals("intersectsBatch");
+        if (query.endsWith("Batch") || query.endsWith("Numbers")) {
+            boolean anyHit = query.startsWith("intersects"), fromNumbers = query.endsWith("Numbers");
             Ray[] rays = sets[set];
+            double[] r = numbers[set];
             for (int first = 0; first < rays.length; first += BATCH) {
                 batch.clear();
                 for (int i = first, end = Math.min(rays.length, first + BATCH); i < end; i++) {
-                    batch.add(rays[i]);
+                    if (fromNumbers) {
+                        int at = 7 * i;
+                        batch.add(r[at], r[at + 1], r[at + 2], r[at + 3], r[at + 4], r[at + 5], r[at + 6]);
+                    } else {
+                        batch.add(rays[i]);
+                    }
                 }
                 if (anyHit) {
                     scene.intersects(batch);

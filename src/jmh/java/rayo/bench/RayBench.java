@@ -418,6 +418,27 @@ public final class RayBench {
     }
 
     /** raybench's rays: 7 little-endian doubles per ray, {@code ox oy oz dx dy dz tmax}. */
+    /**
+     * The numbers of {@code rays}, seven a ray as raybench's files hold them
+     * ({@code ox oy oz dx dy dz tMax}), for filling a batch without its {@link Ray} objects
+     * ({@link RayBatch#add(double, double, double, double, double, double, double)}).
+     */
+    static double[] numbers(Ray[] rays) {
+        double[] numbers = new double[7 * rays.length];
+        for (int i = 0; i < rays.length; i++) {
+            Vector3 o = rays[i].getPosition(), d = rays[i].getDirection();
+            int at = 7 * i;
+            numbers[at] = o.x();
+            numbers[at + 1] = o.y();
+            numbers[at + 2] = o.z();
+            numbers[at + 3] = d.x();
+            numbers[at + 4] = d.y();
+            numbers[at + 5] = d.z();
+            numbers[at + 6] = rays[i].getMaxDistance();
+        }
+        return numbers;
+    }
+
     static Ray[] readRays(Path path) throws IOException {
         ByteBuffer bytes = ByteBuffer.wrap(Files.readAllBytes(path)).order(ByteOrder.LITTLE_ENDIAN);
         int n = bytes.remaining() / 56;

@@ -63,20 +63,7 @@ public final class Ray {
      * @throws NullPointerException if {@code position} or {@code direction} is null
      */
     public Ray(Vector3 position, Vector3 direction, double maxDistance) {
-        if (direction.x() == 0 && direction.y() == 0 && direction.z() == 0) {
-            throw new IllegalArgumentException("Ray direction must not be the zero vector (position " + position + ")");
-        }
-        if (!(Shapes.maxAbs(direction.x(), direction.y(), direction.z()) >= Double.MIN_NORMAL)) {
-            throw new IllegalArgumentException("Ray direction " + direction + " is subnormal: no component reaches "
-                    + Double.MIN_NORMAL + " (Double.MIN_NORMAL) in magnitude, so it has lost its precision; scale it up");
-        }
-        if (!(Shapes.maxAbs(position.x(), position.y(), position.z()) <= Limits.MAX_COORDINATE)) {
-            throw new IllegalArgumentException("Ray position " + position + " lies beyond ±" + Limits.MAX_COORDINATE
-                    + " (Limits.MAX_COORDINATE)");
-        }
-        if (!(maxDistance >= 0)) {
-            throw new IllegalArgumentException("Ray maximum distance must be >= 0 (or +Infinity), but is " + maxDistance);
-        }
+        check(position.x(), position.y(), position.z(), direction.x(), direction.y(), direction.z(), maxDistance);
         this.position = position;
         this.direction = direction;
         this.ox = position.x();
@@ -89,6 +76,43 @@ public final class Ray {
         this.invDy = 1 / dy;
         this.invDz = 1 / dz;
         this.maxDistance = maxDistance;
+    }
+
+    /**
+     * Checks the components of a ray, {@code o}, {@code d} and {@code t_max}, as
+     * {@link #Ray(Vector3, Vector3, double)} needs them (and {@link RayBatch#add(double, double,
+     * double, double, double, double, double)}, which takes them as numbers): finite, the
+     * direction not zero nor subnormal, the origin within {@code ±}{@link Limits#MAX_COORDINATE},
+     * {@code t_max ≥ 0} (or {@code +∞}).
+     *
+     * @throws IllegalArgumentException naming the problem and the numbers at fault
+     */
+    static void check(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance) {
+        if (!Double.isFinite(ox) || !Double.isFinite(oy) || !Double.isFinite(oz) || !Double.isFinite(dx)
+                || !Double.isFinite(dy) || !Double.isFinite(dz)) {
+            throw new IllegalArgumentException("Ray position " + text(ox, oy, oz) + " and direction "
+                    + text(dx, dy, dz) + " must be finite");
+        }
+        if (dx == 0 && dy == 0 && dz == 0) {
+            throw new IllegalArgumentException("Ray direction must not be the zero vector (position " + text(ox, oy, oz)
+                    + ")");
+        }
+        if (!(Shapes.maxAbs(dx, dy, dz) >= Double.MIN_NORMAL)) {
+            throw new IllegalArgumentException("Ray direction " + text(dx, dy, dz) + " is subnormal: no component reaches "
+                    + Double.MIN_NORMAL + " (Double.MIN_NORMAL) in magnitude, so it has lost its precision; scale it up");
+        }
+        if (!(Shapes.maxAbs(ox, oy, oz) <= Limits.MAX_COORDINATE)) {
+            throw new IllegalArgumentException("Ray position " + text(ox, oy, oz) + " lies beyond ±"
+                    + Limits.MAX_COORDINATE + " (Limits.MAX_COORDINATE)");
+        }
+        if (!(maxDistance >= 0)) {
+            throw new IllegalArgumentException("Ray maximum distance must be >= 0 (or +Infinity), but is " + maxDistance);
+        }
+    }
+
+    /** Three components as {@link Vector3#toString()} writes them. */
+    private static String text(double x, double y, double z) {
+        return "(" + x + ", " + y + ", " + z + ")";
     }
 
     /**

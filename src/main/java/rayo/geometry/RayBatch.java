@@ -8,7 +8,8 @@ import rayo.math.Vector3;
  * row at a time: Embree's ray streams ({@code rtcIntersect1M}), in plain arrays. Fill it
  * with {@link #add}, hand it to {@code Scene.intersect(batch)} (closest hits) or
  * {@code Scene.intersects(batch)} (any hit), read the answers per ray, {@link #clear()} it
- * and fill it again. Nothing is allocated after construction: the rays and answers live in
+ * and fill it again ({@link #add(double, double, double, double, double, double, double)} takes
+ * a ray's numbers, with no {@link Ray} made). Nothing is allocated after construction: the rays and answers live in
  * flat arrays ("structure of arrays"), and the inverse directions are computed as rays are
  * added.
  *
@@ -109,6 +110,47 @@ public final class RayBatch {
         iy[i] = ray.invDy;
         iz[i] = ray.invDz;
         maxDistance[i] = ray.maxDistance;
+        setMiss(i);
+        return i;
+    }
+
+    /**
+     * Adds the ray {@code o + t·d}, {@code 0 < t ≤ t_max}, as the next ray, from its numbers: what
+     * {@link #add(Ray)} does for {@code new Ray(o, d, t_max)}, with the same checks, and no
+     * {@link Ray} made. A renderer that computes its rays' numbers fills a batch with them and
+     * allocates nothing per ray; its answers start as a miss.
+     *
+     * @param ox the origin's x ({@code o}, within {@code ±}{@link Limits#MAX_COORDINATE})
+     * @param oy the origin's y
+     * @param oz the origin's z
+     * @param dx the direction's x ({@code d}, kept as given: {@code t} counts lengths of it)
+     * @param dy the direction's y
+     * @param dz the direction's z
+     * @param maxDistance {@code t_max}, the largest {@code t} at which a hit counts ({@code +∞}
+     *     for none)
+     * @return its index in the batch, {@code size() − 1} after the call
+     * @throws IllegalArgumentException as {@link Ray#Ray(Vector3, Vector3, double)} does: if a
+     *     number is not finite (but {@code t_max}, which may be {@code +∞}), the direction is zero
+     *     or subnormal, the origin lies beyond {@code ±}{@link Limits#MAX_COORDINATE}, or
+     *     {@code t_max} is negative or NaN
+     * @throws IllegalStateException if the batch is full
+     */
+    public int add(double ox, double oy, double oz, double dx, double dy, double dz, double maxDistance) {
+        Ray.check(ox, oy, oz, dx, dy, dz, maxDistance);
+        if (size == this.ox.length) {
+            throw new IllegalStateException("the ray batch is full (" + this.ox.length + " rays); clear it first");
+        }
+        int i = size++;
+        this.ox[i] = ox;
+        this.oy[i] = oy;
+        this.oz[i] = oz;
+        this.dx[i] = dx;
+        this.dy[i] = dy;
+        this.dz[i] = dz;
+        ix[i] = 1 / dx;
+        iy[i] = 1 / dy;
+        iz[i] = 1 / dz;
+        this.maxDistance[i] = maxDistance;
         setMiss(i);
         return i;
     }

@@ -167,7 +167,7 @@ public final class Renderer {
                 batch.clear();
                 for (int y = y0; y < y1; y++) {
                     for (int x = x0; x < x1; x++) {
-                        batch.add(camera.ray(x + 0.5, y + 0.5, width, height));
+                        camera.addRay(batch, x + 0.5, y + 0.5, width, height);
                     }
                 }
                 if (options.mode() == RenderMode.COST) {

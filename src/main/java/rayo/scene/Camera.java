@@ -2,6 +2,7 @@ package rayo.scene;
 
 import java.util.Objects;
 import rayo.geometry.Ray;
+import rayo.geometry.RayBatch;
 import rayo.math.Vector3;
 
 /**
@@ -87,6 +88,41 @@ public final class Camera {
         double sy = (1 - 2 * y / height) * halfHeight;
         Vector3 d = forward.add(right.scale(sx)).add(trueUp.scale(sy)).normalize();
         return new Ray(position, d);
+    }
+
+    /**
+     * Adds the primary ray through image point {@code (x, y)} to {@code batch}, as its numbers:
+     * the ray {@link #ray} gives, bit for bit, with no {@link Ray} made (so a renderer that fills
+     * its tiles this way allocates nothing per pixel).
+     *
+     * @param batch the batch to add it to
+     * @param x the horizontal image coordinate, in pixels from the left edge
+     * @param y the vertical image coordinate, in pixels from the top edge
+     * @param width the picture's width in pixels
+     * @param height the picture's height in pixels
+     * @return its index in the batch
+     * @throws IllegalArgumentException if the picture size is not positive
+     * @throws IllegalStateException if the batch is full
+     * @throws NullPointerException if {@code batch} is null
+     */
+    public int addRay(RayBatch batch, double x, double y, int width, int height) {
+        Objects.requireNonNull(batch, "batch");
+        if (width <= 0 || height <= 0) {
+            throw new IllegalArgumentException("a picture needs a positive size, not " + width + "×" + height);
+        }
+        double sx = (2 * x / width - 1) * halfHeight * width / height;
+        double sy = (1 - 2 * y / height) * halfHeight;
+        // forward + sx·right + sy·up, normalised, in Vector3's operations and order.
+        double dx = forward.x() + sx * right.x() + sy * trueUp.x();
+        double dy = forward.y() + sx * right.y() + sy * trueUp.y();
+        double dz = forward.z() + sx * right.z() + sy * trueUp.z();
+        double m2 = dx * dx + dy * dy + dz * dz;
+        if (!(m2 >= 0x1p-1000 && m2 <= 0x1p1000)) {
+            return batch.add(ray(x, y, width, height)); // (Vector3's rescaled path, or its overflow message)
+        }
+        double inv = 1.0 / Math.sqrt(m2);
+        return batch.add(position.x(), position.y(), position.z(), dx * inv, dy * inv, dz * inv,
+                Double.POSITIVE_INFINITY);
     }
 
     /**

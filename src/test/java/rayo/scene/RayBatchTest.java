@@ -167,6 +167,87 @@ class RayBatchTest {
         assertThrows(IndexOutOfBoundsException.class, () -> batch.getT(0));
     }
 
+    @Test
+    void aRaysNumbersAddTheRayItself() throws IOException {
+        Mesh knot = ObjReader.read(Path.of("scenes", "meshes", "knot.obj")).objects().get(0).mesh();
+        Scene scene = Scene.builder().add(knot).add(new Sphere(0.8, Transform.translation(new Vector3(0, 0, 3))))
+                .build();
+        SplittableRandom random = new SplittableRandom(12);
+        RayBatch fromRays = new RayBatch(64), fromNumbers = new RayBatch(64);
+        for (int i = 0; i < 64; i++) {
+            Vector3 o = new Vector3(random.nextDouble(-4, 4), random.nextDouble(-4, 4), random.nextDouble(5, 8));
+            Vector3 d = new Vector3(random.nextDouble(-0.5, 0.5), random.nextDouble(-0.5, 0.5), -1).subtract(
+                    new Vector3(o.x(), o.y(), 0).scale(0.15));
+            double tMax = i % 5 == 0 ? random.nextDouble(1, 6) : Double.POSITIVE_INFINITY;
+            Ray ray = new Ray(o, d, tMax);
+            assertEquals(fromRays.add(ray), fromNumbers.add(o.x(), o.y(), o.z(), d.x(), d.y(), d.z(), tMax));
+            assertEquals(ray.getPosition(), fromNumbers.getRay(i).getPosition());
+            assertEquals(ray.getDirection(), fromNumbers.getRay(i).getDirection());
+            assertEquals(tMax, fromNumbers.getRay(i).getMaxDistance());
+        }
+        scene.intersect(fromRays);
+        scene.intersect(fromNumbers);
+        int hits = 0;
+        for (int i = 0; i < 64; i++) {
+            assertEquals(fromRays.getT(i), fromNumbers.getT(i), "ray " + i);
+            assertEquals(fromRays.getObjectIndex(i), fromNumbers.getObjectIndex(i), "ray " + i);
+            assertEquals(fromRays.getTriangleIndex(i), fromNumbers.getTriangleIndex(i), "ray " + i);
+            hits += fromNumbers.isHit(i) ? 1 : 0;
+        }
+        assertTrue(hits > 16 && hits < 64, "the rays must hit and miss: " + hits);
+    }
+
+    @Test
+    void badNumbersAreRefusedAsTheRayWouldRefuseThem() {
+        RayBatch batch = new RayBatch(1);
+        double inf = Double.POSITIVE_INFINITY;
+        String[][] cases = {
+            {"must be finite", "0,0,0, 1,NaN,0, Infinity"},
+            {"must be finite", "Infinity,0,0, 1,0,0, Infinity"},
+            {"zero vector", "0,0,0, 0,0,0, Infinity"},
+            {"is subnormal", "0,0,0, 1e-310,0,0, Infinity"},
+            {"lies beyond", "0,0,1e305, 1,0,0, Infinity"},
+            {"maximum distance must be >= 0", "0,0,0, 1,0,0, -1"},
+            {"maximum distance must be >= 0", "0,0,0, 1,0,0, NaN"},
+        };
+        for (String[] c : cases) {
+            double[] v = java.util.Arrays.stream(c[1].split(",")).map(String::trim).mapToDouble(Double::parseDouble)
+                    .toArray();
+            IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                    () -> batch.add(v[0], v[1], v[2], v[3], v[4], v[5], v[6]), c[1]);
+            assertTrue(e.getMessage().contains(c[0]), c[1] + ": " + e.getMessage());
+            assertEquals(0, batch.size(), "a refused ray is not added");
+        }
+        assertEquals(0, batch.add(0, 0, 0, 0, 0, -1, inf));
+        IllegalStateException full = assertThrows(IllegalStateException.class, () -> batch.add(0, 0, 0, 1, 0, 0, inf));
+        assertTrue(full.getMessage().contains("full (1 rays)"), full.getMessage());
+    }
+
+    @Test
+    void aCamerasRaysAddedAsNumbersAreItsRaysBitForBit() {
+        SplittableRandom random = new SplittableRandom(3);
+        for (int k = 0; k < 50; k++) {
+            Vector3 eye = new Vector3(random.nextDouble(-50, 50), random.nextDouble(-50, 50), random.nextDouble(-50, 50));
+            Vector3 at = new Vector3(random.nextDouble(-5, 5), random.nextDouble(-5, 5), random.nextDouble(-5, 5));
+            Camera camera = new Camera(eye, at, Vector3.UNIT_Z, random.nextDouble(0.1, 3));
+            int width = 1 + random.nextInt(1000), height = 1 + random.nextInt(1000);
+            RayBatch batch = new RayBatch(16);
+            for (int i = 0; i < 16; i++) {
+                double x = random.nextDouble(-1, width + 1), y = random.nextDouble(-1, height + 1);
+                assertEquals(i, camera.addRay(batch, x, y, width, height));
+                Ray expected = camera.ray(x, y, width, height), added = batch.getRay(i);
+                assertEquals(expected.getPosition(), added.getPosition());
+                // (assertEquals of doubles compares their bits: −0 is not 0 there.)
+                assertEquals(expected.getDirection().x(), added.getDirection().x(), "pixel " + x + ", " + y);
+                assertEquals(expected.getDirection().y(), added.getDirection().y(), "pixel " + x + ", " + y);
+                assertEquals(expected.getDirection().z(), added.getDirection().z(), "pixel " + x + ", " + y);
+                assertEquals(expected.getMaxDistance(), added.getMaxDistance());
+            }
+            assertThrows(IllegalStateException.class, () -> camera.addRay(batch, 0, 0, width, height));
+            assertThrows(IllegalArgumentException.class, () -> camera.addRay(new RayBatch(1), 0, 0, 0, height));
+        }
+    }
+
     /** Every field a renderer reads, equal. */
     private static void assertSame(CollisionData expected, CollisionData actual) {
         assertEquals(expected.getT(), actual.getT());
