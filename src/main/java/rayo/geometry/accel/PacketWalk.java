@@ -56,6 +56,7 @@ final class PacketWalk {
 
     private static final VectorSpecies<Float> F8 = FloatVector.SPECIES_256;
     private static final VectorSpecies<Double> D4 = DoubleVector.SPECIES_256;
+    private static final VectorSpecies<Float> F4 = FloatVector.SPECIES_128;
     private static final DoubleVector ZERO4 = DoubleVector.zero(D4), ONE4 = DoubleVector.broadcast(D4, 1);
     private static final FloatVector INFINITY8 = FloatVector.broadcast(F8, Float.POSITIVE_INFINITY);
     /** The bits of {@code +∞}: lanes not entered, compared as bits (see {@link VectorWalk#walk8Float}). */
@@ -151,6 +152,181 @@ final class PacketWalk {
                 }
             }
         }
+    }
+
+    /** {@link #setUp4}'s answer for four rays it leaves to {@link RayPacket#setUp}, one by one. */
+    static final int ONE_BY_ONE = 8;
+
+    /**
+     * {@link RayPacket#setUp} for the four rays {@code i .. i + 3} of the arrays given, into slots
+     * {@code r .. r + 3} of {@code p}, in four lanes of doubles: the same values bit for bit (the
+     * same operations, the float conversions rounding as {@code (float)} does). Returns the signs
+     * the four share, or −1 when the packet walk cannot take one of them or their signs differ,
+     * or {@link #ONE_BY_ONE} when a ray's frame axis is not {@code k} (the packet's), which the
+     * scalar set-up handles. One by one, the set-up took 23–29 ns a ray, an eighth of a camera
+     * tile's time; four at a time, 12 (docs/benchmarks.md, stop 34).
+     */
+    static int setUp4(RayPacket p, int r, double[] ox, double[] oy, double[] oz, double[] dx, double[] dy,
+            double[] dz, double[] ix, double[] iy, double[] iz, int i, double extent, int k) {
+        DoubleVector vdx = DoubleVector.fromArray(D4, dx, i), vdy = DoubleVector.fromArray(D4, dy, i);
+        DoubleVector vdz = DoubleVector.fromArray(D4, dz, i);
+        DoubleVector ax = vdx.abs(), ay = vdy.abs(), az = vdz.abs();
+        // Watertight.axisZ, lane by lane: ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2).
+        VectorMask<Double> xy = ax.compare(VectorOperators.GT, ay), x = xy.and(ax.compare(VectorOperators.GT, az));
+        VectorMask<Double> y = xy.not().and(ay.compare(VectorOperators.GT, az));
+        if (!(k == 0 ? x : k == 1 ? y : x.or(y).not()).allTrue()) {
+            return ONE_BY_ONE;
+        }
+        // FloatBoxes.inverse and originTaken: refused where a component is within PARALLEL of the
+        // largest, or its inverse outside [INVERSE_LOW, INVERSE_HIGH], or the origin beyond the floats' reach.
+        DoubleVector parallel = ax.max(ay).max(az).mul(FloatBoxes.PARALLEL);
+        DoubleVector vix = DoubleVector.fromArray(D4, ix, i), viy = DoubleVector.fromArray(D4, iy, i);
+        DoubleVector viz = DoubleVector.fromArray(D4, iz, i);
+        DoubleVector vox = DoubleVector.fromArray(D4, ox, i), voy = DoubleVector.fromArray(D4, oy, i);
+        DoubleVector voz = DoubleVector.fromArray(D4, oz, i);
+        DoubleVector a = vix.abs(), b = viy.abs(), c = viz.abs();
+        double reach = FloatBoxes.ORIGIN_SCALE * extent;
+        VectorMask<Double> taken = ax.compare(VectorOperators.GT, parallel).and(ay.compare(VectorOperators.GT, parallel))
+                .and(az.compare(VectorOperators.GT, parallel))
+                .and(a.compare(VectorOperators.GE, FloatBoxes.INVERSE_LOW)).and(a.compare(VectorOperators.LE, FloatBoxes.INVERSE_HIGH))
+                .and(b.compare(VectorOperators.GE, FloatBoxes.INVERSE_LOW)).and(b.compare(VectorOperators.LE, FloatBoxes.INVERSE_HIGH))
+                .and(c.compare(VectorOperators.GE, FloatBoxes.INVERSE_LOW)).and(c.compare(VectorOperators.LE, FloatBoxes.INVERSE_HIGH))
+                .and(vox.abs().compare(VectorOperators.LE, reach)).and(voy.abs().compare(VectorOperators.LE, reach))
+                .and(voz.abs().compare(VectorOperators.LE, reach));
+        if (!taken.allTrue()) {
+            return -1;
+        }
+        // The signs (of 1/d, as of d: no component is zero here), the same for the four or refused.
+        VectorMask<Double> nx = vdx.compare(VectorOperators.LT, 0), ny = vdy.compare(VectorOperators.LT, 0);
+        VectorMask<Double> nz = vdz.compare(VectorOperators.LT, 0);
+        int signs = (nx.allTrue() ? 1 : 0) | (ny.allTrue() ? 2 : 0) | (nz.allTrue() ? 4 : 0);
+        if (nx.anyTrue() != nx.allTrue() || ny.anyTrue() != ny.allTrue() || nz.anyTrue() != nz.allTrue()) {
+            return -1;
+        }
+        ((FloatVector) vox.convertShape(VectorOperators.D2F, F4, 0)).intoArray(p.ox, r);
+        ((FloatVector) voy.convertShape(VectorOperators.D2F, F4, 0)).intoArray(p.oy, r);
+        ((FloatVector) voz.convertShape(VectorOperators.D2F, F4, 0)).intoArray(p.oz, r);
+        ((FloatVector) vix.convertShape(VectorOperators.D2F, F4, 0)).intoArray(p.ix, r);
+        ((FloatVector) viy.convertShape(VectorOperators.D2F, F4, 0)).intoArray(p.iy, r);
+        ((FloatVector) viz.convertShape(VectorOperators.D2F, F4, 0)).intoArray(p.iz, r);
+        // The slopes along k and the frame (k_z = k), sharing the one division 1/|d_k|, as RayPacket.setUp.
+        DoubleVector dk = k == 0 ? vdx : k == 1 ? vdy : vdz, dkx = k == 0 ? vdy : k == 1 ? vdz : vdx;
+        DoubleVector dky = k == 0 ? vdz : k == 1 ? vdx : vdy;
+        DoubleVector along = DoubleVector.broadcast(D4, 1).div(dk.abs());
+        (k == 0 ? vdy : vdx).mul(along).intoArray(p.slopeU, r);
+        (k == 2 ? vdy : vdz).mul(along).intoArray(p.slopeV, r);
+        DoubleVector sz = along.blend(along.neg(), dk.compare(VectorOperators.LT, 0));
+        (k == 0 ? voy : k == 1 ? voz : vox).intoArray(p.okx, r);
+        (k == 0 ? voz : k == 1 ? vox : voy).intoArray(p.oky, r);
+        (k == 0 ? vox : k == 1 ? voy : voz).intoArray(p.okz, r);
+        dkx.neg().mul(sz).intoArray(p.sx, r);
+        dky.neg().mul(sz).intoArray(p.sy, r);
+        sz.intoArray(p.sz, r);
+        DoubleVector.fromArray(D4, p.limit, r).intoArray(p.best, r);
+        int kx = k == 2 ? 0 : k + 1, ky = kx == 2 ? 0 : kx + 1;
+        for (int j = r; j < r + 4; j++) {
+            p.kx[j] = kx;
+            p.ky[j] = ky;
+            p.kz[j] = k;
+            p.bestEntry[j] = -1;
+            p.cull[j] = FloatBoxes.cull(p.limit[j]);
+        }
+        return signs;
+    }
+
+    /**
+     * Finishes setting up the {@code n} rays of {@code p} ({@link RayPacket#setUp}): sets
+     * {@link RayPacket#range} to the bounds of their float origins and inverse directions, closes
+     * the packet ({@link RayPacket#close}), and returns whether their directions make a compact
+     * bundle ({@link TriangleBvh#compact} of the ranges of their slopes). Eight floats (four
+     * doubles) a vector, the lanes reduced through memory: one by one, with 16 comparisons a
+     * ray, it took 5–9 ns a ray, this 3–5 (docs/benchmarks.md, stop 34). (Written out in one
+     * method, too long for C2 to inline into {@link TriangleBvh#walkPacket}: inlined there, its
+     * vectors ran as objects, as the class comment tells.)
+     */
+    static boolean bound(RayPacket p, int n) {
+        int full = n & ~7, quads = n & ~3;
+        float[] lanes = p.reduced; // (per array of ô_x, ô_y, ô_z, î_x, î_y, î_z: 8 least lanes, 8 largest)
+        double[] slopes = p.reducedSlopes;
+        // The least and largest lanes so far are kept in memory, not in vectors carried around the
+        // loop: C2 in JDK 17 boxed those (its stores of them failed as intrinsics).
+        float[][] of = p.boxRay;
+        if (full > 0) {
+            for (int a = 0; a < 6; a++) {
+                FloatVector first = FloatVector.fromArray(F8, of[a], 0);
+                first.intoArray(lanes, 16 * a);
+                first.intoArray(lanes, 16 * a + 8);
+            }
+            for (int r = 8; r < full; r += 8) {
+                for (int a = 0; a < 6; a++) {
+                    FloatVector v = FloatVector.fromArray(F8, of[a], r);
+                    FloatVector.fromArray(F8, lanes, 16 * a).min(v).intoArray(lanes, 16 * a);
+                    FloatVector.fromArray(F8, lanes, 16 * a + 8).max(v).intoArray(lanes, 16 * a + 8);
+                }
+            }
+        }
+        if (quads > 0) {
+            DoubleVector u = DoubleVector.fromArray(D4, p.slopeU, 0), v = DoubleVector.fromArray(D4, p.slopeV, 0);
+            u.intoArray(slopes, 0);
+            u.intoArray(slopes, 4);
+            v.intoArray(slopes, 8);
+            v.intoArray(slopes, 12);
+            for (int r = 4; r < quads; r += 4) {
+                u = DoubleVector.fromArray(D4, p.slopeU, r);
+                v = DoubleVector.fromArray(D4, p.slopeV, r);
+                DoubleVector.fromArray(D4, slopes, 0).min(u).intoArray(slopes, 0);
+                DoubleVector.fromArray(D4, slopes, 4).max(u).intoArray(slopes, 4);
+                DoubleVector.fromArray(D4, slopes, 8).min(v).intoArray(slopes, 8);
+                DoubleVector.fromArray(D4, slopes, 12).max(v).intoArray(slopes, 12);
+            }
+        }
+        reduce(p, p.ox, 0, full, n);
+        reduce(p, p.oy, 1, full, n);
+        reduce(p, p.oz, 2, full, n);
+        reduce(p, p.ix, 3, full, n);
+        reduce(p, p.iy, 4, full, n);
+        reduce(p, p.iz, 5, full, n);
+        double lowU = p.slopeU[0], highU = lowU, lowV = p.slopeV[0], highV = lowV;
+        if (quads > 0) {
+            for (int j = 0; j < 4; j++) {
+                lowU = Math.min(lowU, slopes[j]);
+                highU = Math.max(highU, slopes[4 + j]);
+                lowV = Math.min(lowV, slopes[8 + j]);
+                highV = Math.max(highV, slopes[12 + j]);
+            }
+        }
+        for (int r = quads; r < n; r++) {
+            lowU = Math.min(lowU, p.slopeU[r]);
+            highU = Math.max(highU, p.slopeU[r]);
+            lowV = Math.min(lowV, p.slopeV[r]);
+            highV = Math.max(highV, p.slopeV[r]);
+        }
+        p.close(n);
+        return TriangleBvh.compact(highU - lowU, highV - lowV, n);
+    }
+
+    /**
+     * {@link #bound}'s bounds of {@code values} ({@code a}: 0–5 for {@code ô_x, ô_y, ô_z, î_x,
+     * î_y, î_z}) into {@link RayPacket#range}: the least and largest of its vectors' lanes (rays
+     * {@code 0 .. full − 1}) and of the rays after them, one by one (no NaN here; where both
+     * {@code ±0} occur, a bound may be either zero, which the box tests take alike).
+     */
+    private static void reduce(RayPacket p, float[] values, int a, int full, int n) {
+        float[] lanes = p.reduced;
+        float least = values[0], largest = values[0];
+        if (full > 0) {
+            for (int j = 0, at = 16 * a; j < 8; j++) {
+                least = Math.min(least, lanes[at + j]);
+                largest = Math.max(largest, lanes[at + 8 + j]);
+            }
+        }
+        for (int r = full; r < n; r++) {
+            least = Math.min(least, values[r]);
+            largest = Math.max(largest, values[r]);
+        }
+        int at = a < 3 ? a : 3 + a; // (origins' least at 0..2, largest at 3..5; inverses' at 6..8 and 9..11)
+        p.range[at] = least;
+        p.range[at + 3] = largest;
     }
 
     /**

@@ -22,12 +22,16 @@ public final class RayPacket {
     /** The float origin and inverse direction of each ray's box tests. */
     final float[] ox = new float[SIZE], oy = new float[SIZE], oz = new float[SIZE];
     final float[] ix = new float[SIZE], iy = new float[SIZE], iz = new float[SIZE];
+    /** The six arrays above, in that order. */
+    final float[][] boxRay = {ox, oy, oz, ix, iy, iz};
     /** Each ray's float cull: {@link FloatBoxes#cull(double)} of its best so far; {@code −∞} once it needs nothing more. */
     final float[] cull = new float[SIZE];
     /** Each ray's watertight frame. */
     final int[] kx = new int[SIZE], ky = new int[SIZE], kz = new int[SIZE];
     final double[] okx = new double[SIZE], oky = new double[SIZE], okz = new double[SIZE];
     final double[] sx = new double[SIZE], sy = new double[SIZE], sz = new double[SIZE];
+    /** Each ray's slopes along the packet's axis {@code k} ({@link #setUp}). */
+    final double[] slopeU = new double[SIZE], slopeV = new double[SIZE];
     /** Each ray's best {@code t} so far (its maximum distance at first) and the leaf entry hit there, or −1. */
     final double[] best = new double[SIZE];
     final int[] bestEntry = new int[SIZE];
@@ -61,6 +65,9 @@ public final class RayPacket {
     final int[] leafCorners = new int[45];
     /** Scratch: which of a quad's four rays one triangle's edge functions rule out (1) or not (0). */
     final double[] quadLanes = new double[4];
+    /** Scratch: the lanes of the vectors of least and largest values that {@link PacketWalk#bound} reduces. */
+    final float[] reduced = new float[96];
+    final double[] reducedSlopes = new double[16];
     /** Scratch for the kernel's barycentrics. */
     final double[] found = new double[2];
 
@@ -84,12 +91,17 @@ public final class RayPacket {
     /**
      * Sets up slot {@code r} for the ray {@code o + t·d} ({@code i = 1/d}, maximum distance
      * {@code tMax}) of a tree whose float boxes take origins within {@code ±4X} for
-     * {@code X = extent}: returns the signs of its float inverse direction's components as three
-     * bits (x, y, z; set for negative), or −1 when the packet walk cannot take it (the float test
-     * would not take it as it is, or would take a component as zero).
+     * {@code X = extent}, in a packet seen along axis {@code k} (the first ray's largest
+     * direction component): returns the signs of its float inverse direction's components as
+     * three bits (x, y, z; set for negative), or −1 when the packet walk cannot take it (the
+     * float test would not take it as it is, or would take a component as zero). Also keeps
+     * its slopes along {@code k}, {@code d_u·(1/|d_k|)} and {@code d_v·(1/|d_k|)}, for
+     * {@link TriangleBvh#compact}; where {@code k} is the ray's own frame axis {@code k_z}, as
+     * for nearly every ray of a packet, its frame's {@code S_z = 1/d_kz} is that same division,
+     * signed.
      */
     int setUp(int r, double ox, double oy, double oz, double dx, double dy, double dz, double ix, double iy,
-            double iz, double tMax, double extent) {
+            double iz, double tMax, double extent, int k) {
         double dMax = Math.max(Math.abs(dx), Math.max(Math.abs(dy), Math.abs(dz)));
         float fx = FloatBoxes.inverse(dx, ix, dMax), fy = FloatBoxes.inverse(dy, iy, dMax);
         float fz = FloatBoxes.inverse(dz, iz, dMax);
@@ -104,11 +116,16 @@ public final class RayPacket {
         this.ix[r] = fx;
         this.iy[r] = fy;
         this.iz[r] = fz;
-        // The watertight frame, as Watertight.intersect sets it up for a plain ray.
-        switch (Watertight.axisZ(dx, dy, dz)) {
-            case 0 -> frame(r, 1, 2, 0, oy, oz, ox, dy, dz, dx);
-            case 1 -> frame(r, 2, 0, 1, oz, ox, oy, dz, dx, dy);
-            default -> frame(r, 0, 1, 2, ox, oy, oz, dx, dy, dz);
+        double dk = k == 0 ? dx : k == 1 ? dy : dz, along = 1 / Math.abs(dk);
+        slopeU[r] = (k == 0 ? dy : dx) * along;
+        slopeV[r] = (k == 2 ? dy : dz) * along;
+        // The watertight frame, as Watertight.intersect sets it up for a plain ray (1/(−a) is −(1/a) exactly).
+        int kz = Watertight.axisZ(dx, dy, dz);
+        double sz = kz == k ? Math.copySign(along, dk) : 1 / (kz == 0 ? dx : kz == 1 ? dy : dz);
+        switch (kz) {
+            case 0 -> frame(r, 1, 2, 0, oy, oz, ox, dy, dz, sz);
+            case 1 -> frame(r, 2, 0, 1, oz, ox, oy, dz, dx, sz);
+            default -> frame(r, 0, 1, 2, ox, oy, oz, dx, dy, sz);
         }
         best[r] = tMax;
         bestEntry[r] = -1;
@@ -116,10 +133,9 @@ public final class RayPacket {
         return (fx < 0 ? 1 : 0) | (fy < 0 ? 2 : 0) | (fz < 0 ? 4 : 0);
     }
 
-    /** Slot {@code r}'s watertight frame: the permuted axes, the origin and the direction along them. */
+    /** Slot {@code r}'s watertight frame: the permuted axes, the origin along them, the shear of {@code S_z = s}. */
     private void frame(int r, int kx, int ky, int kz, double okx, double oky, double okz, double dkx, double dky,
-            double dkz) {
-        double s = 1 / dkz;
+            double s) {
         this.kx[r] = kx;
         this.ky[r] = ky;
         this.kz[r] = kz;
@@ -131,15 +147,13 @@ public final class RayPacket {
         sz[r] = s;
     }
 
-    /** Sets {@link #range} to the bounds of rays {@code 0 .. n − 1}, and pads the slots after them ({@link #pad}). */
-    void bound(int n) {
+    /**
+     * Closes the packet at {@code n} rays, whose bounds are in {@link #range}
+     * ({@link PacketWalk#bound}): sets the faces' origin bounds by the directions' signs, and
+     * pads the slots after the rays ({@link #pad}).
+     */
+    void close(int n) {
         size = n;
-        bounds(ox, n, 0);
-        bounds(oy, n, 1);
-        bounds(oz, n, 2);
-        bounds(ix, n, 6);
-        bounds(iy, n, 7);
-        bounds(iz, n, 8);
         faces(0, ix[0] > 0);
         faces(1, iy[0] > 0);
         faces(2, iz[0] > 0);
@@ -150,18 +164,6 @@ public final class RayPacket {
     private void faces(int a, boolean positive) {
         nearOrigin[a] = positive ? 3 + a : a;
         farOrigin[a] = positive ? a : 3 + a;
-    }
-
-    /** {@code range[at]} the least of {@code values[0 .. n − 1]}, {@code range[at + 3]} the largest (plain comparisons: no NaN here). */
-    private void bounds(float[] values, int n, int at) {
-        float least = values[0], largest = values[0];
-        for (int r = 1; r < n; r++) {
-            float v = values[r];
-            least = v < least ? v : least;
-            largest = v > largest ? v : largest;
-        }
-        range[at] = least;
-        range[at + 3] = largest;
     }
 
     /** Pads slots {@code n} to the next multiple of 8 with rays that enter no box. */

@@ -491,23 +491,26 @@ public final class TriangleBvh {
         if (!takesPackets() || n < 1 || n > RayPacket.SIZE) {
             return false;
         }
-        if (!compact(dx, dy, dz, from, n, Watertight.axisZ(dx[from], dy[from], dz[from]))) {
-            return false;
-        }
         double extent = bvh.floatExtent;
-        int signs = packet.setUp(0, ox[from], oy[from], oz[from], dx[from], dy[from], dz[from], ix[from], iy[from],
-                iz[from], packet.limit[0], extent);
-        if (signs < 0) {
-            return false;
-        }
-        for (int r = 1; r < n; r++) {
-            int i = from + r;
-            if (packet.setUp(r, ox[i], oy[i], oz[i], dx[i], dy[i], dz[i], ix[i], iy[i], iz[i], packet.limit[r], extent)
-                    != signs) {
+        int k = Watertight.axisZ(dx[from], dy[from], dz[from]), signs = -1;
+        for (int r = 0; r < n;) {
+            int i = from + r, got;
+            if (r + 4 <= n && (got = PacketWalk.setUp4(packet, r, ox, oy, oz, dx, dy, dz, ix, iy, iz, i, extent, k))
+                    != PacketWalk.ONE_BY_ONE) {
+                r += 4;
+            } else {
+                got = packet.setUp(r, ox[i], oy[i], oz[i], dx[i], dy[i], dz[i], ix[i], iy[i], iz[i], packet.limit[r],
+                        extent, k);
+                r++;
+            }
+            if (got < 0 || signs >= 0 && got != signs) {
                 return false;
             }
+            signs = got;
         }
-        packet.bound(n);
+        if (!PacketWalk.bound(packet, n)) {
+            return false;
+        }
         PacketWalk.walk(bvh, corners, packed, positions, triangles, shift, packet, n, anyHit);
         for (int r = 0; r < n; r++) {
             int e = packet.bestEntry[r];
@@ -519,27 +522,16 @@ public final class TriangleBvh {
     }
 
     /**
-     * Whether the directions of rays {@code from .. from + n − 1} make a compact bundle, one the
-     * packet walk serves faster than single rays: seen along axis {@code k} (the first ray's
-     * largest component), the ranges {@code R_u, R_v} of their slopes {@code d_u/|d_k|},
-     * {@code d_v/|d_k|} are at most {@value #PACKET_SPREAD} each (about 14°) and, for more than
-     * 8 rays, within {@value #PACKET_ASPECT}× of each other (or both below {@code 2⁻²⁰}). A
-     * camera's 8 × 8 tile is; 64 pixels of one row are not (their frustum is 64 times longer than
-     * wide, and walked as one packet they ran at 0.80× single rays: docs/benchmarks.md, stop 33).
+     * Whether {@code n} rays whose directions' slopes {@code d_u/|d_k|}, {@code d_v/|d_k|} along
+     * axis {@code k} (the first ray's largest component; {@link RayPacket#setUp} computes them)
+     * span the ranges {@code R_u, R_v} make a compact bundle, one the packet walk serves faster
+     * than single rays: both ranges are at most {@value #PACKET_SPREAD} (about 14°) and, for more
+     * than 8 rays, within {@value #PACKET_ASPECT}× of each other (or both below {@code 2⁻²⁰}).
+     * A camera's 8 × 8 tile is; 64 pixels of one row are not (their frustum is 64 times longer
+     * than wide, and walked as one packet they ran at 0.80× single rays: docs/benchmarks.md,
+     * stop 33).
      */
-    static boolean compact(double[] dx, double[] dy, double[] dz, int from, int n, int k) {
-        double lowU = Double.POSITIVE_INFINITY, highU = Double.NEGATIVE_INFINITY;
-        double lowV = Double.POSITIVE_INFINITY, highV = Double.NEGATIVE_INFINITY;
-        for (int i = from; i < from + n; i++) {
-            double x = dx[i], y = dy[i], z = dz[i];
-            double along = Math.abs(k == 0 ? x : k == 1 ? y : z);
-            double u = (k == 0 ? y : x) / along, v = (k == 2 ? y : z) / along;
-            lowU = Math.min(lowU, u);
-            highU = Math.max(highU, u);
-            lowV = Math.min(lowV, v);
-            highV = Math.max(highV, v);
-        }
-        double ru = highU - lowU, rv = highV - lowV;
+    static boolean compact(double ru, double rv, int n) {
         return ru <= PACKET_SPREAD && rv <= PACKET_SPREAD && (n <= 8 || Math.max(ru, rv) <= 0x1p-20
                 || ru <= PACKET_ASPECT * rv && rv <= PACKET_ASPECT * ru);
     }

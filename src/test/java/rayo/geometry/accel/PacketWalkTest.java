@@ -130,6 +130,95 @@ class PacketWalkTest {
     }
 
     @Test
+    void theFourLaneSetUpFillsTheSlotsAsTheScalarSetUpDoesBitForBit() {
+        SplittableRandom random = new SplittableRandom(21);
+        RayPacket scalar = new RayPacket(), lanes = new RayPacket();
+        double extent = 40;
+        double[] limits = {Double.POSITIVE_INFINITY, 0, -0.0, 1e-300, 3.5, 1e300, Double.MAX_VALUE};
+        int taken = 0, refused = 0, oneByOne = 0;
+        for (int k = 0; k < 3000; k++) {
+            // Four rays about one direction: now and then one across the diagonal where the largest
+            // component changes, of another sign, nearly parallel to a slab, or from beyond the floats' reach.
+            double[] base = {sign(random) * random.nextDouble(0.05, 1), sign(random) * random.nextDouble(0.05, 1),
+                sign(random) * random.nextDouble(0.05, 1)};
+            double[][] a = new double[9][4];
+            double[] limit = new double[4];
+            for (int j = 0; j < 4; j++) {
+                for (int c = 0; c < 3; c++) {
+                    a[c][j] = random.nextDouble(-30, 30);
+                    a[3 + c][j] = base[c] * random.nextDouble(0.9, 1.1);
+                }
+                switch (random.nextInt(40)) {
+                    case 0 -> a[3 + random.nextInt(3)][j] *= -1;
+                    case 1 -> a[3 + random.nextInt(3)][j] = 1e-14;
+                    case 2 -> a[random.nextInt(3)][j] = 1e4;
+                    default -> { }
+                }
+                for (int c = 0; c < 3; c++) {
+                    a[6 + c][j] = 1 / a[3 + c][j];
+                }
+                limit[j] = random.nextInt(3) == 0 ? random.nextDouble(0, 50) : limits[random.nextInt(limits.length)];
+            }
+            int axis = Watertight.axisZ(a[3][0], a[4][0], a[5][0]), expected = -2;
+            boolean ownAxes = true;
+            for (int j = 0; j < 4; j++) {
+                int got = scalar.setUp(j, a[0][j], a[1][j], a[2][j], a[3][j], a[4][j], a[5][j], a[6][j], a[7][j], a[8][j],
+                        limit[j], extent, axis);
+                expected = got < 0 || expected != -2 && got != expected ? -1 : got;
+                ownAxes &= Watertight.axisZ(a[3][j], a[4][j], a[5][j]) == axis;
+                if (got >= 0) {
+                    // The scalar set-up itself, against the formulas it states.
+                    assertEquals((float) a[0][j], scalar.ox[j]);
+                    assertEquals((float) a[6][j], scalar.ix[j]);
+                    assertEquals(1 / a[3 + scalar.kz[j]][j], scalar.sz[j]);
+                    assertEquals(-a[3 + scalar.kx[j]][j] * scalar.sz[j], scalar.sx[j]);
+                    assertEquals(FloatBoxes.cull(limit[j]), scalar.cull[j]);
+                }
+            }
+            if (!VectorSupport.ENABLED) {
+                refused += expected < 0 ? 1 : 0;
+                continue; // (no Vector API here: the packet walk is not taken at all)
+            }
+            System.arraycopy(limit, 0, lanes.limit, 0, 4);
+            int got = PacketWalk.setUp4(lanes, 0, a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8], 0, extent, axis);
+            if (got == PacketWalk.ONE_BY_ONE) {
+                assertFalse(ownAxes, "left to the scalar set-up only where a ray's frame axis differs");
+                oneByOne++;
+                continue;
+            }
+            assertTrue(ownAxes || expected < 0, "a ray of another frame axis is refused or left to the scalar set-up");
+            assertEquals(expected, got, "the same verdict and signs");
+            if (got < 0) {
+                refused++;
+                continue;
+            }
+            taken++;
+            for (int j = 0; j < 4; j++) {
+                float[][] floats = {scalar.ox, lanes.ox, scalar.oy, lanes.oy, scalar.oz, lanes.oz, scalar.ix, lanes.ix,
+                    scalar.iy, lanes.iy, scalar.iz, lanes.iz, scalar.cull, lanes.cull};
+                for (int f = 0; f < floats.length; f += 2) {
+                    assertEquals(Float.floatToRawIntBits(floats[f][j]), Float.floatToRawIntBits(floats[f + 1][j]),
+                            "float " + f / 2 + " of ray " + j);
+                }
+                double[][] doubles = {scalar.okx, lanes.okx, scalar.oky, lanes.oky, scalar.okz, lanes.okz, scalar.sx,
+                    lanes.sx, scalar.sy, lanes.sy, scalar.sz, lanes.sz, scalar.slopeU, lanes.slopeU, scalar.slopeV,
+                    lanes.slopeV, scalar.best, lanes.best};
+                for (int d = 0; d < doubles.length; d += 2) {
+                    assertEquals(Double.doubleToRawLongBits(doubles[d][j]), Double.doubleToRawLongBits(doubles[d + 1][j]),
+                            "double " + d / 2 + " of ray " + j);
+                }
+                int[][] ints = {scalar.kx, lanes.kx, scalar.ky, lanes.ky, scalar.kz, lanes.kz, scalar.bestEntry,
+                    lanes.bestEntry};
+                for (int i = 0; i < ints.length; i += 2) {
+                    assertEquals(ints[i][j], ints[i + 1][j], "int " + i / 2 + " of ray " + j);
+                }
+            }
+        }
+        assertTrue(refused > 300, "refusals met: " + refused);
+        assertTrue(!VectorSupport.ENABLED || taken > 1000 && oneByOne > 20, taken + " taken, " + oneByOne + " one by one");
+    }
+
+    @Test
     void packetsTheWalkCannotTakeAreRefusedWithNothingWalked() {
         double[] eye = {0, 0, 20};
         List<double[][]> refused = new ArrayList<>();
