@@ -16,6 +16,7 @@ import org.openjdk.jmh.annotations.Warmup;
 import rayo.geometry.CollisionData;
 import rayo.geometry.Ray;
 import rayo.geometry.RayBatch;
+import rayo.scene.Camera;
 import rayo.scene.Scene;
 
 /**
@@ -155,6 +156,52 @@ public class SceneBenchmark {
             for (int i = 0; i < rays.size(); i++) {
                 if (rays.isHit(i)) {
                     sum += rays.getT(i);
+                }
+            }
+        }
+        return sum;
+    }
+
+    /**
+     * A renderer's primary rays: each 8 × 8 tile's rays made by the camera and filled into the
+     * batch from their numbers ({@link Camera#addRay}), then traced, inside the timing; with
+     * {@code -prof gc}, what making and tracing a pixel's ray allocates (against
+     * {@link #closestHit_cameraTilesMadeAsRays}).
+     */
+    @Benchmark
+    @OperationsPerInvocation(LectureFixture.RAYS)
+    public double closestHit_cameraTilesMade(Tile tile) {
+        return tilesMade(tile.rays, false);
+    }
+
+    /** {@link #closestHit_cameraTilesMade} with each ray made as a {@link Ray} ({@code camera.ray}) and added as one. */
+    @Benchmark
+    @OperationsPerInvocation(LectureFixture.RAYS)
+    public double closestHit_cameraTilesMadeAsRays(Tile tile) {
+        return tilesMade(tile.rays, true);
+    }
+
+    private double tilesMade(RayBatch rays, boolean asRays) {
+        Camera eye = scene.getCamera().orElseThrow();
+        int width = LectureFixture.WIDTH, height = LectureFixture.HEIGHT;
+        double sum = 0;
+        for (int ty = 0; ty < height; ty += 8) {
+            for (int tx = 0; tx < width; tx += 8) {
+                rays.clear();
+                for (int y = ty; y < Math.min(height, ty + 8); y++) {
+                    for (int x = tx; x < Math.min(width, tx + 8); x++) {
+                        if (asRays) {
+                            rays.add(eye.ray(x + 0.5, y + 0.5, width, height));
+                        } else {
+                            eye.addRay(rays, x + 0.5, y + 0.5, width, height);
+                        }
+                    }
+                }
+                scene.intersect(rays);
+                for (int i = 0; i < rays.size(); i++) {
+                    if (rays.isHit(i)) {
+                        sum += rays.getT(i);
+                    }
                 }
             }
         }

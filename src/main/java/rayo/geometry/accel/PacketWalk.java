@@ -56,7 +56,6 @@ final class PacketWalk {
 
     private static final VectorSpecies<Float> F8 = FloatVector.SPECIES_256;
     private static final VectorSpecies<Double> D4 = DoubleVector.SPECIES_256;
-    private static final VectorSpecies<Float> F4 = FloatVector.SPECIES_128;
     private static final DoubleVector ZERO4 = DoubleVector.zero(D4), ONE4 = DoubleVector.broadcast(D4, 1);
     private static final FloatVector INFINITY8 = FloatVector.broadcast(F8, Float.POSITIVE_INFINITY);
     /** The bits of {@code +∞}: lanes not entered, compared as bits (see {@link VectorWalk#walk8Float}). */
@@ -160,7 +159,7 @@ final class PacketWalk {
     /**
      * {@link RayPacket#setUp} for the four rays {@code i .. i + 3} of the arrays given, into slots
      * {@code r .. r + 3} of {@code p}, in four lanes of doubles: the same values bit for bit (the
-     * same operations, the float conversions rounding as {@code (float)} does). Returns the signs
+     * same operations). Returns the signs
      * the four share, or −1 when the packet walk cannot take one of them or their signs differ,
      * or {@link #ONE_BY_ONE} when a ray's frame axis is not {@code k} (the packet's), which the
      * scalar set-up handles. One by one, the set-up took 23–29 ns a ray, an eighth of a camera
@@ -203,12 +202,16 @@ final class PacketWalk {
         if (nx.anyTrue() != nx.allTrue() || ny.anyTrue() != ny.allTrue() || nz.anyTrue() != nz.allTrue()) {
             return -1;
         }
-        ((FloatVector) vox.convertShape(VectorOperators.D2F, F4, 0)).intoArray(p.ox, r);
-        ((FloatVector) voy.convertShape(VectorOperators.D2F, F4, 0)).intoArray(p.oy, r);
-        ((FloatVector) voz.convertShape(VectorOperators.D2F, F4, 0)).intoArray(p.oz, r);
-        ((FloatVector) vix.convertShape(VectorOperators.D2F, F4, 0)).intoArray(p.ix, r);
-        ((FloatVector) viy.convertShape(VectorOperators.D2F, F4, 0)).intoArray(p.iy, r);
-        ((FloatVector) viz.convertShape(VectorOperators.D2F, F4, 0)).intoArray(p.iz, r);
+        // The floats one by one: a vector of four floats, a species the walk does not use otherwise,
+        // made C2 in JDK 17 box the walk's own float vectors (their profiles saw two classes).
+        for (int j = 0; j < 4; j++) {
+            p.ox[r + j] = (float) ox[i + j];
+            p.oy[r + j] = (float) oy[i + j];
+            p.oz[r + j] = (float) oz[i + j];
+            p.ix[r + j] = (float) ix[i + j];
+            p.iy[r + j] = (float) iy[i + j];
+            p.iz[r + j] = (float) iz[i + j];
+        }
         // The slopes along k and the frame (k_z = k), sharing the one division 1/|d_k|, as RayPacket.setUp.
         DoubleVector dk = k == 0 ? vdx : k == 1 ? vdy : vdz, dkx = k == 0 ? vdy : k == 1 ? vdz : vdx;
         DoubleVector dky = k == 0 ? vdz : k == 1 ? vdx : vdy;
