@@ -115,21 +115,7 @@ public class SceneBenchmark {
     @Benchmark
     @OperationsPerInvocation(LectureFixture.RAYS)
     public double closestHit_cameraBatch(Batch batch) {
-        RayBatch rays = batch.rays;
-        double sum = 0;
-        for (int first = 0; first < camera.length; first += rays.capacity()) {
-            rays.clear();
-            for (int i = first, end = Math.min(camera.length, first + rays.capacity()); i < end; i++) {
-                rays.add(camera[i]);
-            }
-            scene.intersect(rays);
-            for (int i = 0; i < rays.size(); i++) {
-                if (rays.isHit(i)) {
-                    sum += rays.getT(i);
-                }
-            }
-        }
-        return sum;
+        return inBatches(camera, batch.rays);
     }
 
     /** One thread's reusable batch of one tile ({@link #closestHit_cameraTiles}). */
@@ -145,18 +131,29 @@ public class SceneBenchmark {
     @Benchmark
     @OperationsPerInvocation(LectureFixture.RAYS)
     public double closestHit_cameraTiles(Tile tile) {
-        RayBatch rays = tile.rays;
+        return inBatches(cameraTiles, tile.rays);
+    }
+
+    /** {@code rays} through the batch query, {@code batch}'s capacity at a time; the sum of the hits' distances. */
+    private double inBatches(Ray[] rays, RayBatch batch) {
         double sum = 0;
-        for (int first = 0; first < cameraTiles.length; first += rays.capacity()) {
-            rays.clear();
-            for (int i = first, end = Math.min(cameraTiles.length, first + rays.capacity()); i < end; i++) {
-                rays.add(cameraTiles[i]);
+        for (int first = 0; first < rays.length; first += batch.capacity()) {
+            batch.clear();
+            for (int i = first, end = Math.min(rays.length, first + batch.capacity()); i < end; i++) {
+                batch.add(rays[i]);
             }
-            scene.intersect(rays);
-            for (int i = 0; i < rays.size(); i++) {
-                if (rays.isHit(i)) {
-                    sum += rays.getT(i);
-                }
+            sum += traced(batch);
+        }
+        return sum;
+    }
+
+    /** Traces {@code batch}'s rays (closest hits); the sum of the hits' distances. */
+    private double traced(RayBatch batch) {
+        scene.intersect(batch);
+        double sum = 0;
+        for (int i = 0; i < batch.size(); i++) {
+            if (batch.isHit(i)) {
+                sum += batch.getT(i);
             }
         }
         return sum;
@@ -197,12 +194,7 @@ public class SceneBenchmark {
                         }
                     }
                 }
-                scene.intersect(rays);
-                for (int i = 0; i < rays.size(); i++) {
-                    if (rays.isHit(i)) {
-                        sum += rays.getT(i);
-                    }
-                }
+                sum += traced(rays);
             }
         }
         return sum;
