@@ -40,11 +40,11 @@ import jdk.incubator.vector.VectorSpecies;
  * keeps the least leaf entry of equal hits ({@link TriangleBvh#wins}). Every triangle a ray
  * could hit before its answer is in a leaf it enters, so the answer (the least
  * {@code (t, entry)}) does not depend on the order of the walk. Up to four rays of a quad of
- * slots, whose frames permute the axes alike, first compute each triangle's three edge
- * functions together, in four lanes of doubles with the kernel's own operations in its order
- * (so the same values bit for bit): the kernel itself then runs only for the rays whose edge
- * functions do not have strictly mixed signs, the rays it does not already miss (1.4 kernel
- * calls a camera ray instead of 4.3 on the lecture scene).
+ * slots, whose frames permute the axes alike, test each triangle together, in four lanes of
+ * doubles with the kernel's own operations in its order (so the same values bit for bit: the
+ * edge functions, {@code det}, {@code t} and the barycentrics); each ray then only decides
+ * whether the hit wins over its best. The rest of the test ({@link #finish}) is skipped when
+ * the edge functions rule the triangle out for all four rays.
  *
  * <p>Each vector test here is written out in one method, with the Vector API's own methods
  * only: C2 always inlines those, but not a helper of ours once the method being compiled has
@@ -56,7 +56,9 @@ final class PacketWalk {
 
     private static final VectorSpecies<Float> F8 = FloatVector.SPECIES_256;
     private static final VectorSpecies<Double> D4 = DoubleVector.SPECIES_256;
-    private static final DoubleVector ZERO4 = DoubleVector.zero(D4), ONE4 = DoubleVector.broadcast(D4, 1);
+    private static final DoubleVector ONE4 = DoubleVector.broadcast(D4, 1);
+    private static final DoubleVector INFINITY4 = DoubleVector.broadcast(D4, Double.POSITIVE_INFINITY);
+    private static final DoubleVector NAN4 = DoubleVector.broadcast(D4, Double.NaN);
     private static final FloatVector INFINITY8 = FloatVector.broadcast(F8, Float.POSITIVE_INFINITY);
     /** The bits of {@code +∞}: lanes not entered, compared as bits (see {@link VectorWalk#walk8Float}). */
     private static final int INFINITY_BITS = Float.floatToRawIntBits(Float.POSITIVE_INFINITY);
@@ -473,11 +475,16 @@ final class PacketWalk {
 
     /**
      * {@link #singles} for two to four rays of one quad of slots, {@code q .. q + 3}, whose
-     * watertight frames permute the axes alike: each triangle's three edge functions are first
-     * computed for the four rays at once, in the kernel's operations and order (so the same
-     * values bit for bit), and only the rays whose signs do not rule the triangle out
-     * ({@code e₀, e₁, e₂} not of strictly mixed signs) are tested by the kernel itself. Rays
-     * whose frames differ are tested by {@link #singles}.
+     * watertight frames permute the axes alike: each triangle is tested against the four rays at
+     * once by the kernel's own operations in its order ({@link Watertight#intersect}: the edge
+     * functions, their signs, {@code det}, {@code t} and its bounds, the barycentrics), so each
+     * lane's answer is the kernel's bit for bit; only the
+     * ray's win over its best hit ({@link TriangleBvh#wins}) is decided ray by ray. A lane whose
+     * {@code det} lies outside the kernel's safe range (zero, or products that may have
+     * under- or overflowed) is left to the kernel itself, which rescales. Rays whose frames
+     * differ are tested by {@link #singles}. Finishing the test in the lanes, instead of calling
+     * the kernel for each ray the edge functions had not ruled out, made the batch on camera tiles
+     * 1.04–1.11× faster (docs/benchmarks.md, stop 35).
      */
     private static int quad(RayPacket p, int q, int lanes, int count, boolean anyHit) {
         int kx = p.kx[q + Integer.numberOfTrailingZeros(lanes)], ky, kz;
@@ -491,12 +498,11 @@ final class PacketWalk {
         DoubleVector okx = DoubleVector.fromArray(D4, p.okx, q), oky = DoubleVector.fromArray(D4, p.oky, q);
         DoubleVector okz = DoubleVector.fromArray(D4, p.okz, q);
         DoubleVector sx = DoubleVector.fromArray(D4, p.sx, q), sy = DoubleVector.fromArray(D4, p.sy, q);
-        double[] keep = p.quadLanes;
         int improved = 0, open = lanes;
         for (int k = 0; k < count && open != 0; k++) {
             double[] v = p.leafVertices[k];
             int a = p.leafCorners[3 * k], b = p.leafCorners[3 * k + 1], c = p.leafCorners[3 * k + 2];
-            // Watertight.intersect's first lines, lane by lane: p' = p − o permuted, then sheared.
+            // Watertight.intersect, lane by lane: p' = p − o permuted, then sheared.
             DoubleVector az = DoubleVector.broadcast(D4, v[a + kz]).sub(okz);
             DoubleVector bz = DoubleVector.broadcast(D4, v[b + kz]).sub(okz);
             DoubleVector cz = DoubleVector.broadcast(D4, v[c + kz]).sub(okz);
@@ -513,19 +519,79 @@ final class PacketWalk {
                     .or(e2.compare(VectorOperators.LT, 0));
             VectorMask<Double> positive = e0.compare(VectorOperators.GT, 0).or(e1.compare(VectorOperators.GT, 0))
                     .or(e2.compare(VectorOperators.GT, 0));
-            VectorMask<Double> mixed = negative.and(positive);
-            if (mixed.allTrue()) {
+            if (negative.and(positive).allTrue()) {
                 continue; // outside the triangle for all four rays
             }
-            ZERO4.blend(ONE4, mixed).intoArray(keep, 0);
-            for (int rest = open; rest != 0; rest &= rest - 1) {
-                int j = Integer.numberOfTrailingZeros(rest);
-                if (keep[j] == 0 && test(p, q + j, k, anyHit)) {
-                    improved |= 1 << j;
-                    if (anyHit) {
-                        open &= ~(1 << j);
-                    }
+            // The rest of the kernel in its own method, the lanes handed over through memory:
+            // in this one, C2 ran out of nodes to inline the Vector API's methods with.
+            double[] lanes4 = p.quadLanes;
+            e0.intoArray(lanes4, 0);
+            e1.intoArray(lanes4, 4);
+            e2.intoArray(lanes4, 8);
+            az.intoArray(lanes4, 12);
+            bz.intoArray(lanes4, 16);
+            cz.intoArray(lanes4, 20);
+            int won = finish(p, q, k, open, anyHit);
+            improved |= won;
+            if (anyHit) {
+                open &= ~won;
+            }
+        }
+        return improved;
+    }
+
+    /**
+     * {@link #quad}'s test of triangle {@code k} for the rays {@code open} of the quad at
+     * {@code q}, from the edge functions {@code e₀, e₁, e₂} and the vertices' {@code p'_z} in
+     * {@link RayPacket#quadLanes}: the kernel's sign test, {@code det}, {@code t}, its bounds and
+     * the barycentrics, in the lanes ({@link Watertight#intersect}'s operations, so its values),
+     * then each ray's win over its best hit ({@link TriangleBvh#wins}). A lane whose {@code det}
+     * is outside the kernel's safe range is tested by the kernel itself ({@link #test}). Returns
+     * the lanes whose best hit changed.
+     */
+    private static int finish(RayPacket p, int q, int k, int open, boolean anyHit) {
+        double[] in = p.quadLanes, lt = p.quadT, lb1 = p.quadB1, lb2 = p.quadB2;
+        DoubleVector e0 = DoubleVector.fromArray(D4, in, 0), e1 = DoubleVector.fromArray(D4, in, 4);
+        DoubleVector e2 = DoubleVector.fromArray(D4, in, 8);
+        VectorMask<Double> negative = e0.compare(VectorOperators.LT, 0).or(e1.compare(VectorOperators.LT, 0))
+                .or(e2.compare(VectorOperators.LT, 0));
+        VectorMask<Double> positive = e0.compare(VectorOperators.GT, 0).or(e1.compare(VectorOperators.GT, 0))
+                .or(e2.compare(VectorOperators.GT, 0));
+        DoubleVector det = e0.add(e1).add(e2);
+        DoubleVector size = det.abs();
+        DoubleVector scaled = e0.mul(DoubleVector.fromArray(D4, in, 12)).add(e1.mul(DoubleVector.fromArray(D4, in, 16)))
+                .add(e2.mul(DoubleVector.fromArray(D4, in, 20))).mul(DoubleVector.fromArray(D4, p.sz, q));
+        DoubleVector inv = ONE4.div(det);
+        DoubleVector t = scaled.mul(inv);
+        // For a det in the safe range, 1/det is finite, not zero and of det's sign, so t > 0 is
+        // the kernel's test that scaled and det have one sign and its own t > 0 at once.
+        VectorMask<Double> ahead = t.compare(VectorOperators.GT, 0)
+                .and(t.compare(VectorOperators.LE, DoubleVector.fromArray(D4, p.best, q)));
+        // Per lane: t (a hit within the ray's best), +∞ (a miss), NaN (det outside the safe range: the kernel's).
+        NAN4.blend(INFINITY4.blend(t, ahead), size.compare(VectorOperators.GE, Watertight.SAFE_MIN)
+                .and(size.compare(VectorOperators.LE, Watertight.SAFE_MAX))).blend(INFINITY4, negative.and(positive))
+                .intoArray(lt, 0);
+        if (!anyHit) {
+            e1.mul(inv).intoArray(lb1, 0);
+            e2.mul(inv).intoArray(lb2, 0);
+        }
+        int improved = 0, e = p.leafEntry[k];
+        for (int rest = open; rest != 0; rest &= rest - 1) {
+            int j = Integer.numberOfTrailingZeros(rest), r = q + j;
+            double tj = lt[j];
+            if (tj == Double.POSITIVE_INFINITY) {
+                continue;
+            }
+            if (tj != tj) {
+                improved |= test(p, r, k, anyHit) ? 1 << j : 0;
+            } else if (TriangleBvh.wins(tj, e, p.best[r], p.bestEntry[r])) {
+                p.best[r] = tj;
+                p.bestEntry[r] = e;
+                if (!anyHit) {
+                    p.b1[r] = lb1[j];
+                    p.b2[r] = lb2[j];
                 }
+                improved |= 1 << j;
             }
         }
         return improved;

@@ -63,8 +63,13 @@ public final class RayPacket {
     final int[] leafEntry = new int[15];
     final double[][] leafVertices = new double[15][];
     final int[] leafCorners = new int[45];
-    /** Scratch: which of a quad's four rays one triangle's edge functions rule out (1) or not (0). */
-    final double[] quadLanes = new double[4];
+    /**
+     * Scratch: a quad's four lanes of one triangle's test ({@link PacketWalk#quad}): its edge
+     * functions and vertices' {@code p'_z} (four lanes each), then each ray's {@code t} (or
+     * {@code +∞}, a miss; {@code NaN}, left to the scalar kernel) and its barycentrics.
+     */
+    final double[] quadLanes = new double[24];
+    final double[] quadT = new double[4], quadB1 = new double[4], quadB2 = new double[4];
     /** Scratch: the lanes of the vectors of least and largest values that {@link PacketWalk#bound} reduces. */
     final float[] reduced = new float[96];
     final double[] reducedSlopes = new double[16];

@@ -29,7 +29,7 @@ package rayo.geometry.accel;
 public final class Watertight {
 
     /** Where the edge functions' products stop being safe: beyond these, the rescaled path. */
-    private static final double SAFE_MIN = 0x1p-500, SAFE_MAX = 0x1p500;
+    static final double SAFE_MIN = 0x1p-500, SAFE_MAX = 0x1p500;
     /** Sheared coordinates this small make products that may underflow. */
     private static final double SMALL = 0x1p-250;
 

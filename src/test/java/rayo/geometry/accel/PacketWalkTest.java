@@ -22,19 +22,23 @@ class PacketWalkTest {
     private static final int PACKETS = Scale.cases(120, 4000);
 
     /** A terrain of 48 × 48 cells (two triangles each, random heights) and a second part of loose triangles above it. */
-    private static final double[][] POSITIONS = new double[2][];
-    private static final int[][] TRIANGLES = new int[2][];
-    private static final TriangleBvh TREE;
+    private static final TriangleBvh TREE = scene(1);
+    /**
+     * The same scene shrunk by {@code 2⁻²⁷⁰}: every sheared coordinate is below {@code 2⁻²⁵⁰}, so
+     * the kernel takes its rescaled path for every triangle a ray is not outside of.
+     */
+    private static final double TINY = 0x1p-270;
 
-    static {
+    /** The terrain and the loose triangles, every coordinate times {@code scale}. */
+    private static TriangleBvh scene(double scale) {
         SplittableRandom random = new SplittableRandom(33);
         int n = 48;
         double[] terrain = new double[3 * (n + 1) * (n + 1)];
         for (int y = 0, v = 0; y <= n; y++) {
             for (int x = 0; x <= n; x++, v++) {
-                terrain[3 * v] = x - n / 2.0;
-                terrain[3 * v + 1] = y - n / 2.0;
-                terrain[3 * v + 2] = random.nextDouble(-0.8, 0.8);
+                terrain[3 * v] = scale * (x - n / 2.0);
+                terrain[3 * v + 1] = scale * (y - n / 2.0);
+                terrain[3 * v + 2] = scale * random.nextDouble(-0.8, 0.8);
             }
         }
         int[] cells = new int[6 * n * n];
@@ -52,17 +56,14 @@ class PacketWalkTest {
         for (int t = 0; t < loose; t++) {
             double cx = random.nextDouble(-20, 20), cy = random.nextDouble(-20, 20), cz = random.nextDouble(1, 6);
             for (int k = 0; k < 3; k++) {
-                floating[9 * t + 3 * k] = cx + random.nextDouble(-1.5, 1.5);
-                floating[9 * t + 3 * k + 1] = cy + random.nextDouble(-1.5, 1.5);
-                floating[9 * t + 3 * k + 2] = cz + random.nextDouble(-1.5, 1.5);
+                floating[9 * t + 3 * k] = scale * (cx + random.nextDouble(-1.5, 1.5));
+                floating[9 * t + 3 * k + 1] = scale * (cy + random.nextDouble(-1.5, 1.5));
+                floating[9 * t + 3 * k + 2] = scale * (cz + random.nextDouble(-1.5, 1.5));
                 tris[3 * t + k] = 3 * t + k;
             }
         }
-        POSITIONS[0] = terrain;
-        POSITIONS[1] = floating;
-        TRIANGLES[0] = cells;
-        TRIANGLES[1] = tris;
-        TREE = TriangleBvh.build(POSITIONS, TRIANGLES, new long[][] {new long[(2 * n * n + 63) / 64], new long[5]});
+        return TriangleBvh.build(new double[][] {terrain, floating}, new int[][] {cells, tris},
+                new long[][] {new long[(2 * n * n + 63) / 64], new long[5]});
     }
 
     @Test
@@ -73,7 +74,22 @@ class PacketWalkTest {
 
     @Test
     void aCamerasTilesGiveEveryRayItsSingleWalksAnswer() {
-        SplittableRandom random = new SplittableRandom(5);
+        cameraTiles(TREE, 1, 5);
+    }
+
+    @Test
+    void trianglesTheKernelRescalesGiveThePacketTheSameAnswersToo() {
+        // The quad's lanes whose det is out of the kernel's safe range go to the kernel itself.
+        cameraTiles(scene(TINY), TINY, 6);
+    }
+
+    /**
+     * {@link #PACKETS} 8 × 8 tiles (every tenth smaller) of pinhole cameras above the scene
+     * {@code tree} (built at {@code scale}), each walked as a packet and compared ray by ray
+     * with the single walk, for the closest and for any hit.
+     */
+    private static void cameraTiles(TriangleBvh tree, double scale, long seed) {
+        SplittableRandom random = new SplittableRandom(seed);
         int taken = 0, hits = 0;
         for (int k = 0; k < PACKETS; k++) {
             // A pinhole camera above the terrain, an 8 × 8 tile of its pixels,
@@ -86,21 +102,22 @@ class PacketWalkTest {
             // more than 8 rays is no compact bundle, packetsTheWalkCannotTakeAreRefusedWithNothingWalked.)
             int side = k % 10 == 0 ? 1 + random.nextInt(8) : 8, n = side * side;
             double[][] rays = new double[n][];
+            double[] origin = {scale * eye[0], scale * eye[1], scale * eye[2]};
             for (int r = 0; r < n; r++) {
                 double sx = pixel * (r % side - 3.5), sy = pixel * (r / side - 3.5);
                 double[] d = {view[0] + sx * right[0] + sy * up[0], view[1] + sx * right[1] + sy * up[1],
                     view[2] + sx * right[2] + sy * up[2]};
-                rays[r] = ray(eye, d, k % 7 == 0 ? random.nextDouble(5, 40) : Double.POSITIVE_INFINITY);
+                rays[r] = ray(origin, d, k % 7 == 0 ? scale * random.nextDouble(5, 40) : Double.POSITIVE_INFINITY);
             }
-            int closest = compare(rays, false), any = compare(rays, true);
+            int closest = compare(tree, rays, false), any = compare(tree, rays, true);
             if (closest >= 0) {
                 taken++;
                 hits += closest;
                 assertEquals(closest, any, "the any-hit walk finds a hit for the rays that have one");
             }
         }
-        assertEquals(TREE.takesPackets() ? PACKETS : 0, taken, "packets of one octant from one eye are all taken");
-        assertTrue(!TREE.takesPackets() || hits > PACKETS * 20, "the tiles must hit often enough to test something: " + hits);
+        assertEquals(tree.takesPackets() ? PACKETS : 0, taken, "packets of one octant from one eye are all taken");
+        assertTrue(!tree.takesPackets() || hits > PACKETS * 20, "the tiles must hit often enough to test something: " + hits);
     }
 
     @Test
@@ -309,9 +326,14 @@ class PacketWalkTest {
      * single walk's; returns the rays that hit, or −1 if it was not taken.
      */
     private static int compare(double[][] rays, boolean anyHit) {
+        return compare(TREE, rays, anyHit);
+    }
+
+    /** {@link #compare(double[][], boolean)} through {@code tree}. */
+    private static int compare(TriangleBvh tree, double[][] rays, boolean anyHit) {
         TraversalStack stacks = TraversalStack.get();
         RayPacket packet = stacks.packet();
-        if (!walk(rays, anyHit, packet)) {
+        if (!walk(rays, anyHit, packet, tree)) {
             return -1;
         }
         double[] t = packet.t.clone(), b1 = packet.b1.clone(), b2 = packet.b2.clone();
@@ -319,7 +341,7 @@ class PacketWalkTest {
         int hits = 0;
         for (int r = 0; r < rays.length; r++) {
             double[] q = rays[r];
-            double single = TREE.walk(q[0], q[1], q[2], q[3], q[4], q[5], 1 / q[3], 1 / q[4], 1 / q[5], q[6], anyHit,
+            double single = tree.walk(q[0], q[1], q[2], q[3], q[4], q[5], 1 / q[3], 1 / q[4], 1 / q[5], q[6], anyHit,
                     null, stacks);
             String which = "ray " + r + " of " + rays.length + (anyHit ? ", any hit" : "");
             if (anyHit) {
