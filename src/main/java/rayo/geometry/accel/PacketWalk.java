@@ -49,8 +49,9 @@ import jdk.incubator.vector.VectorSpecies;
  * <p>Each vector test here is written out in one method, with the Vector API's own methods
  * only: C2 always inlines those, but not a helper of ours once the method being compiled has
  * used its budget of nodes, and a vector handed to a call that is not inlined is an object
- * (the walk ran at a third of its speed so). The tests that return a vector's lanes as bits do
- * it through memory, as {@link VectorWalk#walk8Float} does.
+ * (the walk ran at a third of its speed so). The node test returns its lanes through memory,
+ * entries and all, as {@link VectorWalk#walk8Float} does; the leaf's box test, which needs only
+ * which rays entered, sums the entered lanes' bits in the vector.
  */
 final class PacketWalk {
 
@@ -60,6 +61,9 @@ final class PacketWalk {
     private static final DoubleVector INFINITY4 = DoubleVector.broadcast(D4, Double.POSITIVE_INFINITY);
     private static final DoubleVector NAN4 = DoubleVector.broadcast(D4, Double.NaN);
     private static final FloatVector INFINITY8 = FloatVector.broadcast(F8, Float.POSITIVE_INFINITY);
+    private static final FloatVector ZERO8 = FloatVector.zero(F8);
+    /** Lane {@code k}'s bit, {@code 2^k}, as a float: a mask's lanes summed are its bits. */
+    private static final FloatVector LANE_BITS = FloatVector.fromArray(F8, new float[] {1, 2, 4, 8, 16, 32, 64, 128}, 0);
     /** The bits of {@code +∞}: lanes not entered, compared as bits (see {@link VectorWalk#walk8Float}). */
     private static final int INFINITY_BITS = Float.floatToRawIntBits(Float.POSITIVE_INFINITY);
 
@@ -629,12 +633,14 @@ final class PacketWalk {
      * {@code t₁ ≥ 0}, as {@link VectorWalk#walk8Float} tests a box for it. Every group of 8 is
      * tested: a test of each group's own bounds first (as {@link #children} tests the packet's)
      * took 2.07 of these tests a ray down to 0.84 and saved no time (docs/benchmarks.md, stop 33).
+     * A group's bits are the sum of its entered lanes' powers of two ({@link #LANE_BITS}, exact in
+     * floats), a reduction in the vector instead of eight lanes read back through memory
+     * (1.01–1.04× the batch, stop 35).
      */
     private static long rays(float[] nodes, int box, int nx, int ny, int nz, int fx, int fy, int fz, RayPacket p) {
         FloatVector x0 = FloatVector.broadcast(F8, nodes[box + nx]), y0 = FloatVector.broadcast(F8, nodes[box + ny]);
         FloatVector z0 = FloatVector.broadcast(F8, nodes[box + nz]), x1 = FloatVector.broadcast(F8, nodes[box + fx]);
         FloatVector y1 = FloatVector.broadcast(F8, nodes[box + fy]), z1 = FloatVector.broadcast(F8, nodes[box + fz]);
-        float[] lanes = p.lanes;
         long rays = 0;
         for (int at = 0; at < p.size; at += 8) {
             FloatVector ox = FloatVector.fromArray(F8, p.ox, at), oy = FloatVector.fromArray(F8, p.oy, at);
@@ -654,8 +660,7 @@ final class PacketWalk {
                     .and(t0.compare(VectorOperators.LE, FloatVector.fromArray(F8, p.cull, at)))
                     .and(t1.compare(VectorOperators.GE, 0f));
             if (entered.anyTrue()) {
-                INFINITY8.blend(t0, entered).intoArray(lanes, at);
-                rays |= (long) scan(lanes, at) << at;
+                rays |= (long) (int) ZERO8.blend(LANE_BITS, entered).reduceLanes(VectorOperators.ADD) << at;
             }
         }
         return rays;

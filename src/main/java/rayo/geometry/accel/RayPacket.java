@@ -35,8 +35,6 @@ public final class RayPacket {
     /** Each ray's best {@code t} so far (its maximum distance at first) and the leaf entry hit there, or −1. */
     final double[] best = new double[SIZE];
     final int[] bestEntry = new int[SIZE];
-    /** Scratch: the rays' entries into one leaf's box ({@code +∞}: not entered). */
-    final float[] lanes = new float[SIZE];
     /** Scratch: one node's children's entries ({@code +∞}: not entered). */
     final float[] childLanes = new float[WideBvh.MAX_WIDTH];
     /** The packet's pending nodes, their least entries over the packet, and where their boxes are in the tree's nodes. */
