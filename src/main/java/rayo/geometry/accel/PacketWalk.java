@@ -482,13 +482,13 @@ final class PacketWalk {
      * watertight frames permute the axes alike: each triangle is tested against the four rays at
      * once by the kernel's own operations in its order ({@link Watertight#intersect}: the edge
      * functions, their signs, {@code det}, {@code t} and its bounds, the barycentrics), so each
-     * lane's answer is the kernel's bit for bit; only the
-     * ray's win over its best hit ({@link TriangleBvh#wins}) is decided ray by ray. A lane whose
-     * {@code det} lies outside the kernel's safe range (zero, or products that may have
-     * under- or overflowed) is left to the kernel itself, which rescales. Rays whose frames
-     * differ are tested by {@link #singles}. Finishing the test in the lanes, instead of calling
-     * the kernel for each ray the edge functions had not ruled out, made the batch on camera tiles
-     * 1.04–1.11× faster (docs/benchmarks.md, stop 35).
+     * lane's answer is the kernel's bit for bit; only the ray's win over its best hit
+     * ({@link TriangleBvh#wins}) is decided ray by ray. A lane whose {@code det} lies outside the
+     * kernel's safe range (zero, or products that may have under- or overflowed) is left to the
+     * kernel itself, which rescales. Rays whose frames differ are tested by {@link #singles}.
+     * Finishing the test in the lanes, instead of calling the kernel for each ray the edge
+     * functions had not ruled out, made the batch on camera tiles 1.04–1.11× faster
+     * (docs/benchmarks.md, stop 35).
      */
     private static int quad(RayPacket p, int q, int lanes, int count, boolean anyHit) {
         int kx = p.kx[q + Integer.numberOfTrailingZeros(lanes)], ky, kz;
@@ -635,7 +635,7 @@ final class PacketWalk {
      * took 2.07 of these tests a ray down to 0.84 and saved no time (docs/benchmarks.md, stop 33).
      * A group's bits are the sum of its entered lanes' powers of two ({@link #LANE_BITS}, exact in
      * floats), a reduction in the vector instead of eight lanes read back through memory
-     * (1.01–1.04× the batch, stop 35).
+     * (0.99–1.05× the batch in two comparisons, about 1.02×: docs/benchmarks.md, stop 35).
      */
     private static long rays(float[] nodes, int box, int nx, int ny, int nz, int fx, int fy, int fz, RayPacket p) {
         FloatVector x0 = FloatVector.broadcast(F8, nodes[box + nx]), y0 = FloatVector.broadcast(F8, nodes[box + ny]);
