@@ -557,6 +557,8 @@ final class PacketWalk {
         double[] in = p.quadLanes, lt = p.quadT, lb1 = p.quadB1, lb2 = p.quadB2;
         DoubleVector e0 = DoubleVector.fromArray(D4, in, 0), e1 = DoubleVector.fromArray(D4, in, 4);
         DoubleVector e2 = DoubleVector.fromArray(D4, in, 8);
+        // quad's signs, computed again from the lanes: its mask, handed to this call, would be an
+        // object (the class comment).
         VectorMask<Double> negative = e0.compare(VectorOperators.LT, 0).or(e1.compare(VectorOperators.LT, 0))
                 .or(e2.compare(VectorOperators.LT, 0));
         VectorMask<Double> positive = e0.compare(VectorOperators.GT, 0).or(e1.compare(VectorOperators.GT, 0))
